@@ -1,0 +1,190 @@
+"""Holding efforts sample by sample along the path: the main workflow.
+
+:func:`analyze` samples the time-optimal profile, places the tip on the straight path,
+solves the joints in closed form and asks Pinocchio for the gravity and tip-force parts
+of the holding efforts (see :mod:`rrp_pin.arm` for the convention).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from rrp_pin import kinematics
+from rrp_pin.arm import Arm, build_arm
+from rrp_pin.case import Case
+from rrp_pin.errors import RRPError
+from rrp_pin.profile import TrapezoidalProfile
+
+__all__ = ["Analysis", "Peak", "ResultCheckError", "analyze"]
+
+Array = NDArray[np.float64]
+
+
+class ResultCheckError(RRPError):
+    """An :class:`Analysis` failed one of its own consistency checks."""
+
+    def __init__(self, what: str, error: float, tol: float) -> None:
+        self.what = what
+        self.error = error
+        self.tol = tol
+        super().__init__(f"result check failed: {what} off by {error:.3g} (tolerance {tol:.3g})")
+
+
+@dataclass(frozen=True)
+class Peak:
+    """The largest magnitude of one effort series and when it occurs.
+
+    Attributes
+    ----------
+    joint
+        Joint name.
+    part
+        ``"gravity"``, ``"force"`` or ``"total"``.
+    value
+        The signed effort at the peak [N·m or N].
+    time_s
+        When it occurs [s] (the first time, if several).
+    """
+
+    joint: str
+    part: str
+    value: float
+    time_s: float
+
+
+@dataclass(frozen=True, eq=False)
+class Analysis:
+    """Samples of one case: times, joints, tip points and holding efforts.
+
+    Attributes
+    ----------
+    case
+        The analysed case.
+    profile
+        Its motion profile.
+    joint_names
+        Names of the joints, in column order.
+    prismatic
+        For each joint, whether it is prismatic (efforts in N, values in m).
+    t_s
+        Sample times [s], shape ``(N,)``.
+    q
+        Joint values [rad or m], shape ``(N, n)``.
+    p_m
+        Tip points [m], world frame, shape ``(N, 3)``.
+    gravity
+        Holding efforts against gravity [N·m or N], shape ``(N, n)``.
+    force
+        Holding efforts against the tip force [N·m or N], shape ``(N, n)``.
+    """
+
+    case: Case
+    profile: TrapezoidalProfile
+    joint_names: tuple[str, ...]
+    prismatic: tuple[bool, ...]
+    t_s: Array
+    q: Array
+    p_m: Array
+    gravity: Array
+    force: Array
+
+    @property
+    def total(self) -> Array:
+        """Holding efforts against gravity and the tip force together [N·m or N]."""
+        return self.gravity + self.force
+
+    @property
+    def path_s_m(self) -> Array:
+        """Distance along the path at each sample [m]."""
+        return self.profile.position(self.t_s)
+
+    def peaks(self) -> list[Peak]:
+        """Peak magnitude of every joint's gravity, force and total effort."""
+        out = []
+        for part, series in (
+            ("gravity", self.gravity),
+            ("force", self.force),
+            ("total", self.total),
+        ):
+            for j, name in enumerate(self.joint_names):
+                i = int(np.argmax(np.abs(series[:, j])))
+                out.append(Peak(name, part, float(series[i, j]), float(self.t_s[i])))
+        return out
+
+    def check(self, *, position_tol_m: float = 1e-9, time_tol_s: float = 1e-9) -> None:
+        """Check the samples against each other; raise :class:`ResultCheckError` if not.
+
+        Checks that the joints put the tip on the sampled points (closed-form forward
+        kinematics), that the points lie on the straight path at the profile's distance,
+        and that the times run from 0 to T and include t1 and t2.
+
+        Parameters
+        ----------
+        position_tol_m
+            Tolerance on tip positions [m].
+        time_tol_s
+            Tolerance on sample times [s].
+        """
+        fk_error = float(np.max(np.abs(kinematics.fk(self.q, self.case.arm.d1) - self.p_m)))
+        if fk_error > position_tol_m:
+            raise ResultCheckError("forward kinematics of q against p", fk_error, position_tol_m)
+        path = self.case.path()
+        path_error = float(np.max(np.abs(path.point(self.path_s_m) - self.p_m)))
+        if path_error > position_tol_m:
+            raise ResultCheckError("tip points against the path", path_error, position_tol_m)
+        profile = self.profile
+        ends = (self.t_s[0], self.t_s[-1] - profile.duration_s)
+        gaps = [float(np.min(np.abs(self.t_s - t))) for t in (profile.t1_s, profile.t2_s)]
+        time_error = max([abs(float(e)) for e in ends] + gaps)
+        if time_error > time_tol_s or np.any(np.diff(self.t_s) <= 0):
+            raise ResultCheckError(
+                "sample times (0, t1, t2, T, increasing)", time_error, time_tol_s
+            )
+
+
+def analyze(case: Case | None = None, arm: Arm | None = None) -> Analysis:
+    """Compute the holding efforts of ``case`` sample by sample.
+
+    Parameters
+    ----------
+    case
+        The load case; the seed case when omitted.
+    arm
+        An arm built for ``case.arm``; built here when omitted.
+
+    Returns
+    -------
+    Analysis
+        The samples and efforts.
+
+    Raises
+    ------
+    UnreachableError, AxisSingularityError
+        If a sample of the path lies out of reach or on the theta1 axis.
+    InvalidValueError
+        If the rate is not a positive number.
+    """
+    case = case or Case()
+    if arm is None:
+        arm = build_arm(**vars(case.arm))
+    elif arm.params != case.arm:
+        raise RRPError(f"the arm was built for {arm.params}, the case needs {case.arm}")
+    profile = case.profile()
+    t = profile.sample_times(case.rate_hz)
+    p = case.path().point(profile.position(t))
+    kinematics.check_workspace(p, case.arm.d1, case.arm.stroke, times_s=t)
+    q = kinematics.ik(p, case.arm.d1)
+    return Analysis(
+        case=case,
+        profile=profile,
+        joint_names=arm.joint_names,
+        prismatic=(False, False, True),
+        t_s=t,
+        q=q,
+        p_m=p,
+        gravity=arm.gravity_torques(q, case.gravity_world),
+        force=arm.force_torques(q, case.force_world),
+    )

@@ -1,0 +1,202 @@
+"""The RRP arm loaded into Pinocchio: kinematics and holding efforts.
+
+Holding convention: every effort is what the actuator applies to keep the arm at rest.
+Gravity part ``g(q) = dV/dq`` (Pinocchio's ``computeGeneralizedGravity``); tip-force part
+``-J(q)^T F`` with ``J`` the ``tip`` frame's linear Jacobian in ``LOCAL_WORLD_ALIGNED``
+(the velocity of the tip point itself, in world axes). Revolute efforts in N·m,
+prismatic ones in N.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from rrp_pin import kinematics
+from rrp_pin._validate import as_batch, as_vector, restore_shape
+from rrp_pin.errors import InvalidValueError, ModelBuildError
+from rrp_pin.model import ArmParams, render_urdf
+
+if TYPE_CHECKING:
+    import pinocchio
+
+__all__ = ["JOINT_NAMES", "STANDARD_GRAVITY", "TIP_FRAME", "Arm", "build_arm"]
+
+JOINT_NAMES = ("theta1", "theta2", "s3")
+"""The arm's joints, in the order of ``q``."""
+TIP_FRAME = "tip"
+"""Name of the frame at the tip point P."""
+STANDARD_GRAVITY = (0.0, 0.0, -9.81)
+"""The seed's gravity vector [m/s^2], world axes."""
+
+Array = NDArray[np.float64]
+
+
+@dataclass(eq=False)
+class Arm:
+    """The RRP arm: its parameters, URDF and Pinocchio model.
+
+    Build it with :func:`build_arm`. Methods take one configuration or point of shape
+    ``(3,)`` or a batch of shape ``(N, 3)`` and return the same shape.
+
+    Attributes
+    ----------
+    params
+        Dimensions and masses the URDF was made from.
+    urdf
+        The URDF text that was loaded.
+    model
+        The ``pinocchio.Model``; joints ``theta1, theta2, s3`` in that order.
+    """
+
+    params: ArmParams
+    urdf: str
+    model: pinocchio.Model = field(repr=False)
+    _data: pinocchio.Data = field(init=False, repr=False)
+    _tip_id: int = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        names = tuple(self.model.names[1:])
+        if names != JOINT_NAMES:
+            raise ModelBuildError("URDF", f"joints {names}, expected {JOINT_NAMES}")
+        if not self.model.existFrame(TIP_FRAME):
+            raise ModelBuildError("URDF", f"no frame named {TIP_FRAME!r}")
+        self._data = self.model.createData()
+        self._tip_id = self.model.getFrameId(TIP_FRAME)
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """Joint names in the order of ``q``."""
+        return JOINT_NAMES
+
+    @property
+    def tip_frame_id(self) -> int:
+        """Pinocchio frame index of the ``tip`` frame."""
+        return self._tip_id
+
+    def fk(self, q: ArrayLike) -> Array:
+        """Tip position [m], world frame, computed by Pinocchio.
+
+        Parameters
+        ----------
+        q
+            ``(theta1, theta2, s3)`` [rad, rad, m], shape ``(3,)`` or ``(N, 3)``.
+        """
+        import pinocchio as pin
+
+        qs, single = as_batch("q", q)
+        out = np.empty_like(qs)
+        for i, qi in enumerate(qs):
+            pin.framesForwardKinematics(self.model, self._data, qi)
+            out[i] = self._data.oMf[self._tip_id].translation
+        return restore_shape(out, single)
+
+    def ik(self, p: ArrayLike, *, reach_tol_m: float = 1e-12, axis_tol_m: float = 1e-12) -> Array:
+        """Joint values for tip points [m] (closed form, branch theta2 in [-pi/2, pi/2]).
+
+        Parameters
+        ----------
+        p
+            Tip points [m], world frame, shape ``(3,)`` or ``(N, 3)``.
+        reach_tol_m
+            How far [m] outside the stroke ``[a2, s3_max]`` a point may be.
+        axis_tol_m
+            Points closer than this [m] to the theta1 axis are rejected.
+
+        Raises
+        ------
+        UnreachableError
+            If a point needs s3 outside the stroke.
+        AxisSingularityError
+            If a point lies on the theta1 axis.
+        """
+        ps, single = as_batch("p", p)
+        kinematics.check_workspace(
+            ps, self.params.d1, self.params.stroke, reach_tol_m=reach_tol_m, axis_tol_m=axis_tol_m
+        )
+        return restore_shape(kinematics.ik(ps, self.params.d1), single)
+
+    def gravity_torques(self, q: ArrayLike, gravity: ArrayLike = STANDARD_GRAVITY) -> Array:
+        """Holding efforts against gravity, ``g(q) = dV/dq`` [N·m, N·m, N].
+
+        Parameters
+        ----------
+        q
+            Configurations, shape ``(3,)`` or ``(N, 3)``.
+        gravity
+            Gravity acceleration [m/s^2], world axes.
+        """
+        import pinocchio as pin
+
+        qs, single = as_batch("q", q)
+        g = as_vector("gravity", gravity)
+        saved = self.model.gravity.copy()
+        self.model.gravity = pin.Motion(g, np.zeros(3))
+        try:
+            out = np.array([pin.computeGeneralizedGravity(self.model, self._data, qi) for qi in qs])
+        finally:
+            self.model.gravity = saved
+        return restore_shape(out, single)
+
+    def force_torques(self, q: ArrayLike, force: ArrayLike) -> Array:
+        """Holding efforts against a force at the tip, ``-J(q)^T F`` [N·m, N·m, N].
+
+        Parameters
+        ----------
+        q
+            Configurations, shape ``(3,)`` or ``(N, 3)``.
+        force
+            Force [N] applied to the arm at the tip point, world axes; shape ``(3,)``
+            (the same force for every configuration) or ``(N, 3)``.
+        """
+        import pinocchio as pin
+
+        qs, single = as_batch("q", q)
+        forces, _ = as_batch("force", force)
+        if forces.shape[0] not in (1, qs.shape[0]):
+            raise InvalidValueError(
+                "force",
+                f"array of shape {forces.shape}",
+                f"shape (3,) or ({len(qs)}, 3) to match q",
+            )
+        forces = np.broadcast_to(forces, qs.shape)
+        out = np.empty_like(qs)
+        frame = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        for i, (qi, fi) in enumerate(zip(qs, forces, strict=True)):
+            jac = pin.computeFrameJacobian(self.model, self._data, qi, self._tip_id, frame)
+            out[i] = -jac[:3].T @ fi
+        return restore_shape(out, single)
+
+
+def build_arm(**params: float) -> Arm:
+    """Build the RRP arm from the xacro model, overriding the seed's values.
+
+    Parameters
+    ----------
+    **params
+        Any of ``d1, s3_max, a2`` [m] and ``m1, m2, m3`` [kg].
+
+    Returns
+    -------
+    Arm
+        The arm with its URDF and Pinocchio model.
+
+    Raises
+    ------
+    InvalidValueError
+        If a parameter is unknown, not a finite number or out of range.
+    """
+    import pinocchio as pin
+
+    known = set(ArmParams.__dataclass_fields__)
+    unknown = sorted(set(params) - known)
+    if unknown:
+        raise InvalidValueError(
+            "build_arm parameter", unknown[0], "one of " + ", ".join(sorted(known))
+        )
+    arm_params = ArmParams(**params)
+    urdf = render_urdf(arm_params)
+    return Arm(params=arm_params, urdf=urdf, model=pin.buildModelFromXML(urdf))

@@ -1,0 +1,99 @@
+"""The command line behind ``scripts/analyze.py``.
+
+Exit status 0 on success, 2 on bad input (one line on stderr, nothing written), 1 on an
+unexpected internal error (one line; ``--debug`` shows the traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from rrp_pin.errors import InvalidValueError, RRPError
+
+__all__ = ["EXIT_BAD_INPUT", "EXIT_INTERNAL", "main"]
+
+EXIT_BAD_INPUT = 2
+"""Exit status for input the user can fix."""
+EXIT_INTERNAL = 1
+"""Exit status for an unexpected internal error."""
+
+
+class _UsageError(RRPError):
+    """A command-line usage mistake (argparse's complaint, as one line)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # type: ignore[override]
+        raise _UsageError(f"{message}; see '{self.prog} --help'")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="analyze.py",
+        description=(
+            "Quasi-static holding efforts of the RRP arm along a straight path "
+            "(gravity and a tip force), computed with Pinocchio."
+        ),
+    )
+    parser.add_argument(
+        "--config", type=Path, help="TOML config (CONTRACT schema); default: the seed case"
+    )
+    parser.add_argument(
+        "--out", type=Path, default=Path("out"), help="output folder (default: out)"
+    )
+    parser.add_argument("--debug", action="store_true", help="show tracebacks of internal errors")
+    return parser
+
+
+def _run(args: argparse.Namespace) -> int:
+    from rrp_pin.analysis import analyze
+    from rrp_pin.arm import build_arm
+    from rrp_pin.case import seed_case
+    from rrp_pin.config import load_config
+    from rrp_pin.output import staged_output, write_reactions_csv
+    from rrp_pin.summary import summary
+
+    out: Path = args.out
+    if out.exists() and not out.is_dir():
+        raise InvalidValueError("--out", str(out), "a folder (this is a file)")
+    case = load_config(args.config) if args.config is not None else seed_case()
+    arm = build_arm(**vars(case.arm))
+    analysis = analyze(case, arm)
+    analysis.check()
+    files = ("reactions.csv", "rrp.urdf")
+    with staged_output(out) as staging:
+        write_reactions_csv(analysis, staging / "reactions.csv")
+        (staging / "rrp.urdf").write_text(arm.urdf, encoding="utf-8")
+    print(summary(analysis, [str(out / name) for name in files]))
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the analysis command line; return the exit status.
+
+    Parameters
+    ----------
+    argv
+        Arguments without the program name; ``sys.argv[1:]`` when omitted.
+    """
+    debug = "--debug" in (sys.argv[1:] if argv is None else argv)
+    try:
+        return _run(_parser().parse_args(argv))
+    except RRPError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("interrupted; nothing was written", file=sys.stderr)
+        return EXIT_INTERNAL
+    except Exception as error:
+        if debug:
+            raise
+        print(
+            f"internal error: {type(error).__name__}: {error} (run again with --debug for the "
+            "traceback)".replace("\n", " "),
+            file=sys.stderr,
+        )
+        return EXIT_INTERNAL

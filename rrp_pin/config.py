@@ -1,0 +1,164 @@
+"""Read a TOML config into a :class:`~rrp_pin.case.Case` (CONTRACT's schema).
+
+Every key is optional and takes the seed case's value when missing; an unknown table or
+key, a wrong type, a vector of the wrong length or an out-of-range value is an error
+that names the key as ``[table] key``.
+"""
+
+from __future__ import annotations
+
+import difflib
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+from rrp_pin.case import Case
+from rrp_pin.errors import ConfigError, InvalidValueError
+from rrp_pin.model import ArmParams
+
+__all__ = ["SCHEMA", "KeySpec", "load_config", "parse_config"]
+
+
+@dataclass(frozen=True)
+class KeySpec:
+    """One config key: its kind, unit and what it means.
+
+    Attributes
+    ----------
+    kind
+        ``"number"`` or ``"vector"`` (three numbers).
+    unit
+        SI unit of the value.
+    field
+        The :class:`~rrp_pin.case.Case` (or :class:`~rrp_pin.model.ArmParams`) field
+        it fills.
+    doc
+        One-line meaning.
+    """
+
+    kind: str
+    unit: str
+    field: str
+    doc: str
+
+
+SCHEMA: dict[str, dict[str, KeySpec]] = {
+    "arm": {
+        "d1": KeySpec("number", "m", "d1", "height of R2 above the base point O"),
+        "s3_max": KeySpec("number", "m", "s3_max", "upper end of the stroke, length of link 3"),
+        "a2": KeySpec("number", "m", "a2", "length of link 2, lower end of the stroke"),
+        "m1": KeySpec("number", "kg", "m1", "mass of link 1"),
+        "m2": KeySpec("number", "kg", "m2", "mass of link 2"),
+        "m3": KeySpec("number", "kg", "m3", "mass of link 3"),
+    },
+    "load": {
+        "force": KeySpec("vector", "N", "force_world", "force on the arm at the tip, world axes"),
+        "gravity": KeySpec("vector", "m/s^2", "gravity_world", "gravity acceleration, world axes"),
+    },
+    "path": {
+        "start": KeySpec("vector", "m", "start_m", "path start; default: the home tip position"),
+        "end": KeySpec("vector", "m", "end_m", "path end; default: start + the seed's move"),
+    },
+    "profile": {
+        "v_max": KeySpec("number", "m/s", "v_max_mps", "speed limit of the tip"),
+        "a_max": KeySpec("number", "m/s^2", "a_max_mps2", "acceleration limit of the tip"),
+        "rate": KeySpec("number", "Hz", "rate_hz", "sampling rate"),
+    },
+}
+"""Every table and key a config may hold."""
+
+_ERROR_NAMES = {key: f"[{table}] {key}" for table, keys in SCHEMA.items() for key in keys}
+"""Config name of each value name the case's own checks use."""
+
+
+def _suggest(word: str, choices: list[str]) -> str:
+    close = difflib.get_close_matches(word, choices, n=1, cutoff=0.5)
+    return f"did you mean {close[0]!r}? " if close else ""
+
+
+def _check_type(name: str, spec: KeySpec, value: object) -> object:
+    def is_number(v: object) -> bool:
+        return isinstance(v, int | float) and not isinstance(v, bool)
+
+    if spec.kind == "number":
+        if not is_number(value):
+            raise InvalidValueError(name, value, f"a number in {spec.unit}")
+        return float(value)  # type: ignore[arg-type]
+    if not isinstance(value, list):
+        raise InvalidValueError(name, value, f"a vector of 3 numbers [x, y, z] in {spec.unit}")
+    if len(value) != 3 or not all(is_number(v) for v in value):
+        raise InvalidValueError(name, value, f"a vector of 3 numbers [x, y, z] in {spec.unit}")
+    return tuple(float(v) for v in value)
+
+
+def parse_config(data: dict[str, object], source: str = "config") -> Case:
+    """Turn a parsed TOML document into a case.
+
+    Parameters
+    ----------
+    data
+        The document, as :func:`tomllib.loads` returns it.
+    source
+        Where it came from, for messages.
+
+    Raises
+    ------
+    ConfigError
+        For an unknown table or key.
+    InvalidValueError
+        For a value of the wrong type, length or range (named ``[table] key``).
+    """
+    arm_values: dict[str, float] = {}
+    case_values: dict[str, object] = {}
+    for table, content in data.items():
+        if table not in SCHEMA:
+            raise ConfigError(
+                source,
+                f"unknown table [{table}]",
+                _suggest(table, list(SCHEMA)) + "valid tables: " + ", ".join(SCHEMA),
+            )
+        if not isinstance(content, dict):
+            raise InvalidValueError(table, content, f"a table [{table}] with keys")
+        for key, value in content.items():
+            keys = SCHEMA[table]
+            if key not in keys:
+                raise ConfigError(
+                    source,
+                    f"unknown key {key!r} in [{table}]",
+                    _suggest(key, list(keys)) + f"valid keys in [{table}]: " + ", ".join(keys),
+                )
+            spec = keys[key]
+            checked = _check_type(f"[{table}] {key}", spec, value)
+            (arm_values if table == "arm" else case_values)[spec.field] = checked
+    try:
+        return Case(arm=ArmParams(**arm_values), **case_values)  # type: ignore[arg-type]
+    except InvalidValueError as error:
+        raise InvalidValueError(
+            _ERROR_NAMES.get(error.name, error.name), error.value, error.expected, error.hint
+        ) from None
+
+
+def load_config(path: str | Path) -> Case:
+    """Read a TOML config file into a case.
+
+    Raises
+    ------
+    ConfigError
+        If the file is missing, unreadable or not TOML, or has an unknown key.
+    InvalidValueError
+        For a bad value.
+    """
+    source = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(source, "config file not found", "give the path of a TOML file") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise ConfigError(
+            source, f"cannot read it ({error})", "give a readable UTF-8 TOML file"
+        ) from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise ConfigError(source, f"not valid TOML ({error})", "fix the syntax there") from None
+    return parse_config(data, source)

@@ -1,0 +1,167 @@
+"""Exceptions raised by rrp-pin.
+
+Every error the package raises on purpose derives from :class:`RRPError`. Each subclass
+keeps the offending value as attributes and builds its own one-line message, so the
+command line can print ``str(error)`` and nothing else.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+__all__ = [
+    "AxisSingularityError",
+    "ConfigError",
+    "InvalidValueError",
+    "ModelBuildError",
+    "RRPError",
+    "UnreachableError",
+]
+
+
+def _fmt_point_mm(point_m: Sequence[float]) -> str:
+    return "(" + ", ".join(f"{1e3 * c:.6g}" for c in point_m) + ") mm"
+
+
+def _fmt_where(time_s: float | None, index: int | None) -> str:
+    if time_s is not None:
+        return f" at t = {time_s:.4g} s"
+    if index is not None:
+        return f" at index {index}"
+    return ""
+
+
+class RRPError(Exception):
+    """Base class of every error rrp-pin raises on purpose (bad input, bad model)."""
+
+
+class InvalidValueError(RRPError, ValueError):
+    """A value has the wrong type, shape or range.
+
+    Parameters
+    ----------
+    name
+        Where the value came from, e.g. ``"[arm] d1"`` or ``"q"``.
+    value
+        The offending value, as given.
+    expected
+        What would be valid, phrased to complete "expected ...".
+    hint
+        Optional extra advice appended to the message.
+    """
+
+    def __init__(self, name: str, value: object, expected: str, hint: str = "") -> None:
+        self.name = name
+        self.value = value
+        self.expected = expected
+        self.hint = hint
+        message = f"{name} = {value!r}: expected {expected}"
+        if hint:
+            message += f" ({hint})"
+        super().__init__(message)
+
+
+class ConfigError(RRPError):
+    """A configuration file cannot be used as a whole: missing, not TOML, unknown key.
+
+    Parameters
+    ----------
+    source
+        The configuration file's path as given by the user.
+    problem
+        What is wrong, one line.
+    fix
+        How to fix it, one line.
+    """
+
+    def __init__(self, source: str, problem: str, fix: str) -> None:
+        self.source = source
+        self.problem = problem
+        self.fix = fix
+        super().__init__(f"{source}: {problem}; {fix}")
+
+
+class UnreachableError(RRPError):
+    """A tip point needs a stroke the prismatic joint does not have.
+
+    Parameters
+    ----------
+    point_m
+        The tip point [m], world frame.
+    reach_m
+        Distance from R2 to the point [m]: the value s3 would need.
+    stroke_m
+        The stroke ``(a2, s3_max)`` [m] the arm has.
+    time_s, index
+        Where along a path the point lies, when known.
+    """
+
+    def __init__(
+        self,
+        point_m: Sequence[float],
+        reach_m: float,
+        stroke_m: tuple[float, float],
+        *,
+        time_s: float | None = None,
+        index: int | None = None,
+    ) -> None:
+        self.point_m = tuple(float(c) for c in point_m)
+        self.reach_m = float(reach_m)
+        self.stroke_m = (float(stroke_m[0]), float(stroke_m[1]))
+        self.time_s = time_s
+        self.index = index
+        lo, hi = self.stroke_m
+        super().__init__(
+            f"point {_fmt_point_mm(self.point_m)}{_fmt_where(time_s, index)} is out of "
+            f"reach: it needs s3 = {1e3 * self.reach_m:.6g} mm but the stroke is "
+            f"[{1e3 * lo:.6g}, {1e3 * hi:.6g}] mm; move the point or change a2/s3_max"
+        )
+
+
+class AxisSingularityError(RRPError):
+    """A tip point lies on the theta1 axis (x = y = 0), where theta1 is undefined.
+
+    Parameters
+    ----------
+    point_m
+        The tip point [m], world frame.
+    distance_m
+        Its distance from the theta1 axis [m].
+    time_s, index
+        Where along a path the point lies, when known.
+    """
+
+    def __init__(
+        self,
+        point_m: Sequence[float],
+        distance_m: float,
+        *,
+        time_s: float | None = None,
+        index: int | None = None,
+    ) -> None:
+        self.point_m = tuple(float(c) for c in point_m)
+        self.distance_m = float(distance_m)
+        self.time_s = time_s
+        self.index = index
+        super().__init__(
+            f"point {_fmt_point_mm(self.point_m)}{_fmt_where(time_s, index)} is on the "
+            f"theta1 axis (x = y = 0, distance {self.distance_m:.3g} m), where theta1 is "
+            "undefined; move the path away from the z axis"
+        )
+
+
+class ModelBuildError(RRPError):
+    """The robot description could not be turned into a model.
+
+    Parameters
+    ----------
+    source
+        The description file.
+    reason
+        What went wrong, one line.
+    """
+
+    def __init__(self, source: str, reason: str) -> None:
+        self.source = source
+        self.reason = reason
+        super().__init__(f"cannot build a model from {source}: {reason}")

@@ -1,0 +1,91 @@
+"""Result files: the reactions table, and an output folder that is replaced only when complete."""
+
+from __future__ import annotations
+
+import contextlib
+import csv
+import os
+import shutil
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+
+from rrp_pin.analysis import Analysis
+
+__all__ = ["reaction_columns", "staged_output", "write_reactions_csv"]
+
+
+def reaction_columns(analysis: Analysis) -> list[tuple[str, np.ndarray]]:
+    """The columns of ``reactions.csv`` as ``(header, values)`` pairs, in order.
+
+    ``t_s``, one ``<joint>_rad`` or ``<joint>_m`` per joint, ``x_m, y_m, z_m``, then
+    ``gravity_``, ``force_`` and ``total_<joint>_Nm`` (revolute) or ``_N`` (prismatic),
+    then the profile: ``path_s_m``, ``speed_mps``, ``accel_mps2``.
+    """
+    names, prismatic = analysis.joint_names, analysis.prismatic
+    columns: list[tuple[str, np.ndarray]] = [("t_s", analysis.t_s)]
+    for j, name in enumerate(names):
+        columns.append((f"{name}_{'m' if prismatic[j] else 'rad'}", analysis.q[:, j]))
+    for k, axis in enumerate("xyz"):
+        columns.append((f"{axis}_m", analysis.p_m[:, k]))
+    for part, values in (
+        ("gravity", analysis.gravity),
+        ("force", analysis.force),
+        ("total", analysis.total),
+    ):
+        for j, name in enumerate(names):
+            columns.append((f"{part}_{name}_{'N' if prismatic[j] else 'Nm'}", values[:, j]))
+    profile, t = analysis.profile, analysis.t_s
+    columns += [
+        ("path_s_m", profile.position(t)),
+        ("speed_mps", profile.velocity(t)),
+        ("accel_mps2", profile.acceleration(t)),
+    ]
+    return columns
+
+
+def write_reactions_csv(analysis: Analysis, path: Path) -> None:
+    """Write ``reactions.csv``: a header row, then one row a sample, floats in full precision."""
+    columns = reaction_columns(analysis)
+    with path.open("w", newline="", encoding="utf-8") as stream:
+        writer = csv.writer(stream, lineterminator="\n")
+        writer.writerow([header for header, _ in columns])
+        for i in range(len(analysis.t_s)):
+            writer.writerow([repr(float(values[i])) for _, values in columns])
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+@contextlib.contextmanager
+def staged_output(out_dir: Path) -> Iterator[Path]:
+    """Give a temporary folder to write into; move its files into ``out_dir`` on success.
+
+    If the body raises, the temporary folder is removed and ``out_dir`` is left exactly
+    as it was. On success a missing ``out_dir`` is created by renaming the temporary
+    folder (atomic); an existing one gets each new file by an atomic replace, and keeps
+    files it had that this run does not write.
+    """
+    out_dir = Path(out_dir)
+    parent = out_dir.resolve().parent
+    parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.staging-", dir=parent))
+    staging.chmod(0o777 & ~_umask())  # mkdtemp makes it private; the result should not be
+    try:
+        yield staging
+        if not out_dir.exists():
+            staging.rename(out_dir)
+            return
+        for item in sorted(staging.iterdir()):
+            target = out_dir / item.name
+            if target.is_dir() and not item.is_dir():
+                shutil.rmtree(target)
+            os.replace(item, target)
+    finally:
+        if staging.exists():
+            shutil.rmtree(staging)

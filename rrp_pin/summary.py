@@ -1,0 +1,55 @@
+"""The terminal summary of an analysis, in the report's units (mm, N·mm, N, s)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+from rrp_pin.analysis import Analysis
+
+__all__ = ["case_line", "peak_table", "summary"]
+
+
+def _mm(values: Iterable[float]) -> str:
+    return "(" + ", ".join(f"{1e3 * v:.4g}" for v in values) + ")"
+
+
+def case_line(analysis: Analysis) -> str:
+    """The case in one line: arm, loads, path and profile."""
+    case, profile, path = analysis.case, analysis.profile, analysis.case.path()
+    arm = case.arm
+    shape = "triangular" if profile.is_triangular else "trapezoidal"
+    return (
+        f"RRP arm d1 = {1e3 * arm.d1:.4g} mm, s3 in [{1e3 * arm.a2:.4g}, "
+        f"{1e3 * arm.s3_max:.4g}] mm, m = ({arm.m1:g}, {arm.m2:g}, {arm.m3:g}) kg; "
+        f"F = ({', '.join(f'{f:g}' for f in case.force_world)}) N, "
+        f"g = ({', '.join(f'{g:g}' for g in case.gravity_world)}) m/s^2; "
+        f"path {1e3 * path.length_m:.4g} mm from {_mm(path.start_m)} to {_mm(path.end_m)} mm; "
+        f"{shape} profile v_max = {1e3 * case.v_max_mps:.4g} mm/s, "
+        f"a_max = {1e3 * case.a_max_mps2:.4g} mm/s^2: t1 = {profile.t1_s:.3f} s, "
+        f"t2 = {profile.t2_s:.3f} s, T = {profile.duration_s:.3f} s; "
+        f"{len(analysis.t_s)} samples at {case.rate_hz:g} Hz"
+    )
+
+
+def peak_table(analysis: Analysis) -> list[str]:
+    """Lines of a table of peak holding efforts (signed value at the largest magnitude)."""
+    peaks = {(p.joint, p.part): p for p in analysis.peaks()}
+    parts = ("gravity", "force", "total")
+    lines = [
+        "Peak holding efforts (signed, at the largest magnitude; "
+        "N·mm for revolute joints, N for prismatic):",
+        f"  {'joint':<8}" + "".join(f"{name:>24}" for name in ("gravity", "tip force", "total")),
+    ]
+    for joint, prismatic in zip(analysis.joint_names, analysis.prismatic, strict=True):
+        scale, unit = (1.0, "N") if prismatic else (1e3, "N·mm")
+        cells = []
+        for part in parts:
+            peak = peaks[(joint, part)]
+            cells.append(f"{scale * peak.value:>10.4g} {unit:<4} @ {peak.time_s:5.3f} s")
+        lines.append(f"  {joint:<8}" + "".join(f"{cell:>24}" for cell in cells))
+    return lines
+
+
+def summary(analysis: Analysis, written: Sequence[str]) -> str:
+    """The whole summary: case line, peak table and the files written."""
+    return "\n".join([case_line(analysis), *peak_table(analysis), "Wrote " + ", ".join(written)])

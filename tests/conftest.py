@@ -1,0 +1,34 @@
+"""Shared fixtures."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import rrp_pin
+
+
+@pytest.fixture(scope="session")
+def seed_arm() -> rrp_pin.Arm:
+    """The seed's arm (a2 = 0)."""
+    return rrp_pin.build_arm()
+
+
+@pytest.fixture(scope="session")
+def offset_arm() -> rrp_pin.Arm:
+    """An arm with a link 2 of 40 mm (report fig. 1.2a) and other dimensions than the seed's."""
+    return rrp_pin.build_arm(d1=0.2, s3_max=0.3, a2=0.04, m1=2.0, m2=1.5, m3=4.0)
+
+
+@pytest.fixture(params=["seed", "offset"])
+def arm(
+    request: pytest.FixtureRequest, seed_arm: rrp_pin.Arm, offset_arm: rrp_pin.Arm
+) -> rrp_pin.Arm:
+    """Each of the two arms in turn."""
+    return seed_arm if request.param == "seed" else offset_arm
+
+
+@pytest.fixture
+def rng() -> np.random.Generator:
+    """A seeded random generator, so that random loops repeat."""
+    return np.random.default_rng(20261214)

@@ -1,0 +1,81 @@
+"""Independent references for the tests: yourdfpy's reading of the URDF and finite differences.
+
+Nothing here uses Pinocchio or rrp_pin's own kinematics: forward kinematics and the
+centres of mass come from yourdfpy's parse of the URDF text; efforts come from central
+finite differences of the potential energy and of the tip position (virtual work).
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Callable
+
+import numpy as np
+import yourdfpy
+
+Array = np.ndarray
+
+
+def load_urdf(urdf_text: str) -> yourdfpy.URDF:
+    """Parse URDF text with yourdfpy, without meshes."""
+    return yourdfpy.URDF.load(
+        io.StringIO(urdf_text),
+        load_meshes=False,
+        build_collision_scene_graph=False,
+        load_collision_meshes=False,
+    )
+
+
+def tip_position(robot: yourdfpy.URDF, q: Array, frame: str = "tip") -> Array:
+    """Position [m] of ``frame`` in the base frame at configuration ``q``."""
+    robot.update_cfg(np.asarray(q, dtype=float))
+    return robot.get_transform(frame, robot.base_link)[:3, 3].copy()
+
+
+def potential_energy(robot: yourdfpy.URDF, q: Array, gravity: Array) -> float:
+    """Gravitational potential energy [J]: ``-sum m_i g . c_i`` over the URDF's links."""
+    robot.update_cfg(np.asarray(q, dtype=float))
+    energy = 0.0
+    for name, link in robot.link_map.items():
+        if link.inertial is None or link.inertial.mass == 0:
+            continue
+        origin = np.eye(4) if link.inertial.origin is None else link.inertial.origin
+        com = (robot.get_transform(name, robot.base_link) @ origin)[:3, 3]
+        energy -= link.inertial.mass * float(np.dot(gravity, com))
+    return energy
+
+
+def gradient(func: Callable[[Array], float], q: Array, step: float = 1e-6) -> Array:
+    """Central finite-difference gradient of a scalar function."""
+    q = np.asarray(q, dtype=float)
+    out = np.empty_like(q)
+    for i in range(q.size):
+        dq = np.zeros_like(q)
+        dq[i] = step
+        out[i] = (func(q + dq) - func(q - dq)) / (2 * step)
+    return out
+
+
+def jacobian(func: Callable[[Array], Array], q: Array, step: float = 1e-6) -> Array:
+    """Central finite-difference Jacobian of a vector function, shape ``(m, n)``."""
+    q = np.asarray(q, dtype=float)
+    columns = []
+    for i in range(q.size):
+        dq = np.zeros_like(q)
+        dq[i] = step
+        columns.append((func(q + dq) - func(q - dq)) / (2 * step))
+    return np.stack(columns, axis=-1)
+
+
+def random_configurations(
+    rng: np.random.Generator, count: int, stroke: tuple[float, float]
+) -> Array:
+    """Random RRP configurations: theta1 in (-pi, pi), theta2 in (-pi/2, pi/2), s3 in the stroke."""
+    lo, hi = stroke
+    return np.column_stack(
+        [
+            rng.uniform(-np.pi, np.pi, count),
+            rng.uniform(-np.pi / 2 + 1e-3, np.pi / 2 - 1e-3, count),
+            rng.uniform(lo + 1e-4 * (hi - lo), hi, count),
+        ]
+    )

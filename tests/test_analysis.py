@@ -1,0 +1,207 @@
+"""The seed case cell by cell against the report's appendix A.1, and the errata explained."""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import os
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import rrp_pin
+from rrp_pin import closed_form, kinematics
+
+ROOT = Path(__file__).resolve().parents[1]
+TABLE = ROOT / "tests" / "data" / "seed_appendix_a1.csv"
+SEED_TEXT = ROOT.parent / "shared" / "seed" / "000_81563b8b0e35125a.txt"
+ERRATA = ROOT / "docs" / "seed-errata.md"
+
+# Column of the appendix -> (our part, joint index, scale to the report's units,
+# the report's sign relative to the holding convention, printed decimals).
+COLUMNS = {
+    "gravity_tau1_Nmm": ("gravity", 0, 1e3, -1, 0),
+    "gravity_tau2_Nmm": ("gravity", 1, 1e3, -1, 0),
+    "gravity_f3_N": ("gravity", 2, 1.0, -1, 3),
+    "external_tau1_Nmm": ("force", 0, 1e3, +1, 0),
+    "external_tau2_Nmm": ("force", 1, 1e3, +1, 0),
+    "external_f3_N": ("force", 2, 1.0, +1, 2),
+}
+FORCE = np.array([15.0, -20.0, 15.0])
+
+
+def _read_table() -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    with TABLE.open() as stream:
+        rows = list(csv.DictReader(stream))
+    return np.array([float(r["t_s"]) for r in rows]), {
+        c: np.array([float(r[c]) for r in rows]) for c in COLUMNS
+    }
+
+
+def _expected_errata(times: np.ndarray) -> set[tuple[str, float]]:
+    """The cells docs/seed-errata.md says are wrong: E2 and E3."""
+    cells = {("external_tau2_Nmm", float(t)) for t in times if t >= 0.3}
+    for column in ("gravity_tau2_Nmm", "gravity_f3_N", "external_tau1_Nmm", "external_f3_N"):
+        cells.add((column, 2.0))
+    return cells
+
+
+def _in_report_units(analysis: rrp_pin.Analysis, column: str) -> np.ndarray:
+    part, joint, scale, sign, _ = COLUMNS[column]
+    return sign * scale * getattr(analysis, part)[:, joint]
+
+
+def _agrees(ours: float, printed: float, decimals: int) -> bool:
+    return abs(ours - printed) <= 0.5 * 10.0**-decimals + 1e-9
+
+
+@pytest.fixture(scope="module")
+def seed_analysis() -> rrp_pin.Analysis:
+    return rrp_pin.analyze()
+
+
+def test_transcription_matches_the_seed_text():
+    if not SEED_TEXT.exists():
+        if os.environ.get("CI"):
+            pytest.fail(f"CI must have the seed beside the clone: {SEED_TEXT} is missing")
+        pytest.skip("the seed text is not beside this checkout")
+    lines = [
+        line.split("\t")
+        for line in SEED_TEXT.read_text().splitlines()
+        if re.match(r"^\d\.\d{3}\t", line)
+    ]
+    times, table = _read_table()
+    assert [float(line[0]) for line in lines] == times.tolist()
+    for k, column in enumerate(COLUMNS, start=1):
+        assert [float(line[k]) for line in lines] == table[column].tolist()
+
+
+def test_sample_times_match_the_report(seed_analysis):
+    times, _ = _read_table()
+    np.testing.assert_allclose(seed_analysis.t_s, times, atol=5e-4)
+
+
+def test_every_cell_agrees_except_the_documented_errata(seed_analysis):
+    times, table = _read_table()
+    disagreeing = set()
+    for column, (*_, decimals) in COLUMNS.items():
+        ours = _in_report_units(seed_analysis, column)
+        for t, mine, printed in zip(times, ours, table[column], strict=True):
+            if not _agrees(mine, printed, decimals):
+                disagreeing.add((column, float(t)))
+    assert disagreeing == _expected_errata(times)
+    assert len(disagreeing) == 28
+
+
+def test_our_values_are_the_closed_forms(seed_analysis):
+    """Our values are physics, not a fit: the report's equations with consistent signs."""
+    q = seed_analysis.q
+    np.testing.assert_allclose(
+        seed_analysis.gravity, closed_form.gravity_torques(q, rrp_pin.ArmParams()), atol=1e-12
+    )
+    np.testing.assert_allclose(seed_analysis.force, closed_form.force_torques(q, FORCE), atol=1e-12)
+
+
+def _report_tau2_with_fy_sign_flipped(q: np.ndarray) -> np.ndarray:
+    c1, s1, c2, s2, s3 = np.cos(q[:, 0]), np.sin(q[:, 0]), np.cos(q[:, 1]), np.sin(q[:, 1]), q[:, 2]
+    fx, fy, fz = FORCE
+    return 1e3 * s3 * (fx * c1 * s2 - fy * s1 * s2 - fz * c2)
+
+
+def test_e2_fy_sign_flip_reproduces_the_reports_tau2_column(seed_analysis):
+    _, table = _read_table()
+    flipped = _report_tau2_with_fy_sign_flipped(seed_analysis.q)
+    assert np.max(np.abs(flipped - table["external_tau2_Nmm"])) < 0.5
+
+
+def _state_at(time_s: float) -> np.ndarray:
+    case = rrp_pin.seed_case()
+    return kinematics.ik(case.path().point(case.profile().position(time_s)), 0.125)[np.newaxis]
+
+
+def test_e3_the_2_000_s_row_is_the_state_at_1_9898_s():
+    times, table = _read_table()
+    row = int(np.flatnonzero(times == 2.0)[0])
+    q = _state_at(1.9898)
+    gravity = -closed_form.gravity_torques(q, rrp_pin.ArmParams())[0]
+    force = closed_form.force_torques(q, FORCE)[0]
+    assert _agrees(1e3 * gravity[1], table["gravity_tau2_Nmm"][row], 0)
+    assert _agrees(gravity[2], table["gravity_f3_N"][row], 3)
+    assert _agrees(1e3 * force[0], table["external_tau1_Nmm"][row], 0)
+    assert _agrees(_report_tau2_with_fy_sign_flipped(q)[0], table["external_tau2_Nmm"][row], 0)
+    assert _agrees(force[2], table["external_f3_N"][row], 2)
+
+
+def _errata_tables() -> list[list[str]]:
+    rows = []
+    for line in ERRATA.read_text(encoding="utf-8").splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if line.startswith("|") and len(cells) == 4 and re.fullmatch(r"-?[\d.]+", cells[1]):
+            rows.append(cells)
+    return rows
+
+
+def test_errata_page_quotes_our_values(seed_analysis):
+    e2 = [r for r in _errata_tables() if re.fullmatch(r"\d\.\d{3}", r[0])]
+    assert len(e2) == 24
+    flipped = _report_tau2_with_fy_sign_flipped(seed_analysis.q)
+    for t_text, _, corrected, flipped_text in e2:
+        i = int(np.argmin(np.abs(seed_analysis.t_s - float(t_text))))
+        assert f"{1e3 * seed_analysis.force[i, 1]:.1f}" == corrected
+        assert f"{flipped[i]:.1f}" == flipped_text
+    e3 = [r for r in _errata_tables() if not re.fullmatch(r"\d\.\d{3}", r[0])]
+    i = int(np.flatnonzero(np.isclose(seed_analysis.t_s, 2.0))[0])
+    ours_at_2 = [
+        f"{-1e3 * seed_analysis.gravity[i, 1]:.1f}",
+        f"{-seed_analysis.gravity[i, 2]:.3f}",
+        f"{1e3 * seed_analysis.force[i, 0]:.1f}",
+        f"{seed_analysis.force[i, 2]:.2f}",
+    ]
+    assert [r[2] for r in e3] == ours_at_2
+
+
+def test_check_passes_and_catches_a_corrupted_result(seed_analysis):
+    seed_analysis.check()
+    moved = seed_analysis.p_m.copy()
+    moved[5, 2] += 1e-6
+    with pytest.raises(
+        rrp_pin.ResultCheckError, match=r"forward kinematics of q against p off by 1e-06"
+    ):
+        dataclasses.replace(seed_analysis, p_m=moved).check()
+    keep = ~np.isclose(seed_analysis.t_s, seed_analysis.profile.t1_s)
+    without_t1 = dataclasses.replace(
+        seed_analysis,
+        **{
+            name: getattr(seed_analysis, name)[keep]
+            for name in ("t_s", "q", "p_m", "gravity", "force")
+        },
+    )
+    with pytest.raises(
+        rrp_pin.ResultCheckError, match=r"sample times \(0, t1, t2, T, increasing\)"
+    ):
+        without_t1.check()
+
+
+def test_peaks_are_the_largest_magnitudes(seed_analysis):
+    peaks = {(p.joint, p.part): p for p in seed_analysis.peaks()}
+    total = seed_analysis.gravity + seed_analysis.force
+    for j, joint in enumerate(seed_analysis.joint_names):
+        i = int(np.argmax(np.abs(total[:, j])))
+        assert peaks[(joint, "total")].value == total[i, j]
+        assert peaks[(joint, "total")].time_s == seed_analysis.t_s[i]
+    assert peaks[("theta2", "force")].value == pytest.approx(-2.1323907, abs=1e-7)
+
+
+def test_unreachable_path_names_the_first_bad_sample():
+    case = rrp_pin.Case(end_m=(0.2, 0.0, 0.125))
+    with pytest.raises(rrp_pin.UnreachableError, match=r"at t = 0.1 s is out of reach") as info:
+        rrp_pin.analyze(case)
+    assert info.value.time_s == pytest.approx(0.1)
+
+
+def test_arm_must_match_the_case(seed_arm):
+    case = rrp_pin.Case(arm=rrp_pin.ArmParams(d1=0.2))
+    with pytest.raises(rrp_pin.RRPError, match=r"the arm was built for"):
+        rrp_pin.analyze(case, seed_arm)

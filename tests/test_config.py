@@ -1,0 +1,163 @@
+"""TOML configs: defaults, every key, and the errors."""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import rrp_pin
+from rrp_pin.case import SEED_MOVE_M, Case
+from rrp_pin.config import SCHEMA, load_config, parse_config
+from rrp_pin.model import ArmParams
+
+
+def test_empty_config_is_the_seed_case():
+    case = parse_config({})
+    assert case == Case()
+    assert case.arm == ArmParams(0.125, 0.125, 0.0, 7.5, 5.0, 3.0)
+    assert case.force_world == (15.0, -20.0, 15.0)
+    assert case.gravity_world == (0.0, 0.0, -9.81)
+    assert (case.v_max_mps, case.a_max_mps2, case.rate_hz) == (0.016, 0.0375, 10.0)
+    path = case.path()
+    assert path.start_m.tolist() == [0.125, 0.0, 0.125]
+    assert path.length_m == pytest.approx(0.03125)
+
+
+def test_seed_move_direction():
+    assert math.hypot(*SEED_MOVE_M) == pytest.approx(0.03125)
+    assert SEED_MOVE_M[0] == SEED_MOVE_M[1] == pytest.approx(SEED_MOVE_M[2] / 2)
+
+
+def test_every_key_reaches_the_case():
+    data = {
+        "arm": {"d1": 0.2, "s3_max": 0.3, "a2": 0.05, "m1": 1, "m2": 2, "m3": 4},
+        "load": {"force": [1, 2, 3], "gravity": [0, 0, -1.62]},
+        "path": {"start": [0.2, 0.1, 0.2], "end": [0.1, 0.2, 0.25]},
+        "profile": {"v_max": 0.1, "a_max": 0.2, "rate": 50},
+    }
+    case = parse_config(data)
+    assert case.arm == ArmParams(0.2, 0.3, 0.05, 1.0, 2.0, 4.0)
+    assert case.force_world == (1.0, 2.0, 3.0)
+    assert case.gravity_world == (0.0, 0.0, -1.62)
+    assert case.start_m == (0.2, 0.1, 0.2)
+    assert case.end_m == (0.1, 0.2, 0.25)
+    assert (case.v_max_mps, case.a_max_mps2, case.rate_hz) == (0.1, 0.2, 50.0)
+    assert sum(len(keys) for keys in SCHEMA.values()) == 13
+
+
+def test_start_defaults_to_the_configured_home_and_end_to_the_seed_move():
+    case = parse_config({"arm": {"d1": 0.3, "s3_max": 0.2}})
+    path = case.path()
+    assert path.start_m.tolist() == [0.2, 0.0, 0.3]
+    assert (path.end_m - path.start_m).tolist() == pytest.approx(list(SEED_MOVE_M))
+
+
+@pytest.mark.parametrize(
+    ("data", "error", "message"),
+    [
+        (
+            {"arms": {}},
+            rrp_pin.ConfigError,
+            r"c.toml: unknown table \[arms\]; did you mean 'arm'\? "
+            r"valid tables: arm, load, path, profile$",
+        ),
+        (
+            {"arm": {"s3max": 1}},
+            rrp_pin.ConfigError,
+            r"unknown key 's3max' in \[arm\]; did you mean 's3_max'\? "
+            r"valid keys in \[arm\]: d1, s3_max, a2, m1, m2, m3$",
+        ),
+        ({"arm": 3}, rrp_pin.InvalidValueError, r"arm = 3: expected a table \[arm\] with keys"),
+        (
+            {"arm": {"d1": "0.1"}},
+            rrp_pin.InvalidValueError,
+            r"\[arm\] d1 = '0.1': expected a number in m",
+        ),
+        (
+            {"arm": {"m3": -3}},
+            rrp_pin.InvalidValueError,
+            r"\[arm\] m3 = -3.0: expected a non-negative mass",
+        ),
+        (
+            {"arm": {"a2": 0.2}},
+            rrp_pin.InvalidValueError,
+            r"\[arm\] a2 = 0.2: expected a length below s3_max",
+        ),
+        ({"arm": {"d1": True}}, rrp_pin.InvalidValueError, r"\[arm\] d1 = True: expected a number"),
+        (
+            {"arm": {"d1": math.nan}},
+            rrp_pin.InvalidValueError,
+            r"\[arm\] d1 = nan: expected a finite number",
+        ),
+        (
+            {"load": {"force": [1, 2]}},
+            rrp_pin.InvalidValueError,
+            r"\[load\] force = \[1, 2\]: expected a vector of 3 numbers \[x, y, z\] in N",
+        ),
+        (
+            {"load": {"force": 15}},
+            rrp_pin.InvalidValueError,
+            r"\[load\] force = 15: expected a vector of 3 numbers",
+        ),
+        (
+            {"load": {"gravity": [0, 0, math.inf]}},
+            rrp_pin.InvalidValueError,
+            r"\[load\] gravity = .*finite",
+        ),
+        (
+            {"path": {"end": [0, "a", 0]}},
+            rrp_pin.InvalidValueError,
+            r"\[path\] end = \[0, 'a', 0\]: expected a vector of 3 numbers",
+        ),
+        (
+            {"profile": {"v_max": 0}},
+            rrp_pin.InvalidValueError,
+            r"\[profile\] v_max = 0.0: expected a positive number",
+        ),
+        (
+            {"profile": {"a_max": -1}},
+            rrp_pin.InvalidValueError,
+            r"\[profile\] a_max = -1.0: expected a positive number",
+        ),
+        (
+            {"profile": {"rate": 0}},
+            rrp_pin.InvalidValueError,
+            r"\[profile\] rate = 0.0: expected a positive number",
+        ),
+    ],
+)
+def test_bad_configs_name_the_key(data, error, message):
+    with pytest.raises(error, match=message):
+        parse_config(data, "c.toml")
+
+
+def test_missing_and_malformed_files(tmp_path):
+    with pytest.raises(
+        rrp_pin.ConfigError, match=r"nope.toml: config file not found; give the path of a TOML file"
+    ):
+        load_config(tmp_path / "nope.toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[arm\nd1 = 1\n")
+    with pytest.raises(
+        rrp_pin.ConfigError, match=r"bad.toml: not valid TOML \(.*line 1.*\); fix the syntax there"
+    ):
+        load_config(bad)
+    good = tmp_path / "good.toml"
+    good.write_text("[profile]\nrate = 20\n")
+    assert load_config(good).rate_hz == 20.0
+
+
+def test_readme_example_config_is_the_seed_case():
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    block = readme.split("```toml\n", 1)[1].split("```", 1)[0]
+    case = parse_config(tomllib.loads(block), "README.md")
+    seed = Case()
+    assert case.arm == seed.arm
+    assert (case.force_world, case.gravity_world) == (seed.force_world, seed.gravity_world)
+    assert (case.v_max_mps, case.a_max_mps2, case.rate_hz) == (0.016, 0.0375, 10.0)
+    np.testing.assert_allclose(case.path().start_m, seed.path().start_m, atol=0)
+    np.testing.assert_allclose(case.path().end_m, seed.path().end_m, atol=5e-6)

@@ -1,0 +1,102 @@
+"""reactions.csv and the staged output folder."""
+
+from __future__ import annotations
+
+import csv
+import os
+
+import numpy as np
+import pytest
+
+import rrp_pin
+from rrp_pin.output import reaction_columns, staged_output, write_reactions_csv
+
+CONTRACT_COLUMNS = [
+    "t_s",
+    "theta1_rad",
+    "theta2_rad",
+    "s3_m",
+    "x_m",
+    "y_m",
+    "z_m",
+    "gravity_theta1_Nm",
+    "gravity_theta2_Nm",
+    "gravity_s3_N",
+    "force_theta1_Nm",
+    "force_theta2_Nm",
+    "force_s3_N",
+    "total_theta1_Nm",
+    "total_theta2_Nm",
+    "total_s3_N",
+]
+
+
+@pytest.fixture(scope="module")
+def analysis() -> rrp_pin.Analysis:
+    return rrp_pin.analyze()
+
+
+def test_columns_start_with_the_contract(analysis):
+    headers = [name for name, _ in reaction_columns(analysis)]
+    assert headers[: len(CONTRACT_COLUMNS)] == CONTRACT_COLUMNS
+    assert headers[len(CONTRACT_COLUMNS) :] == ["path_s_m", "speed_mps", "accel_mps2"]
+
+
+def test_csv_round_trips_every_float_exactly(analysis, tmp_path):
+    path = tmp_path / "reactions.csv"
+    write_reactions_csv(analysis, path)
+    with path.open() as stream:
+        rows = list(csv.reader(stream))
+    assert rows[0][: len(CONTRACT_COLUMNS)] == CONTRACT_COLUMNS
+    values = np.array(rows[1:], dtype=float)
+    assert values.shape == (27, 19)
+    np.testing.assert_array_equal(values[:, 0], analysis.t_s)
+    np.testing.assert_array_equal(values[:, 1:4], analysis.q)
+    np.testing.assert_array_equal(values[:, 13:16], analysis.total)
+
+
+def test_staging_creates_a_missing_folder(tmp_path):
+    out = tmp_path / "nested" / "out"
+    with staged_output(out) as staging:
+        (staging / "a.txt").write_text("a")
+    assert (out / "a.txt").read_text() == "a"
+    assert sorted(p.name for p in out.parent.iterdir()) == ["out"]
+
+
+def test_failure_leaves_an_existing_folder_untouched(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "reactions.csv").write_text("old")
+
+    def half_written_run() -> None:
+        with staged_output(out) as staging:
+            (staging / "reactions.csv").write_text("new, half written")
+            raise RuntimeError("boom")
+
+    with pytest.raises(RuntimeError, match="boom"):
+        half_written_run()
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
+    assert (out / "reactions.csv").read_text() == "old"
+
+
+def test_success_replaces_files_and_keeps_others(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "reactions.csv").write_text("old")
+    (out / "notes.txt").write_text("mine")
+    with staged_output(out) as staging:
+        (staging / "reactions.csv").write_text("new")
+    assert (out / "reactions.csv").read_text() == "new"
+    assert (out / "notes.txt").read_text() == "mine"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def test_a_new_folder_gets_the_umask_permissions_not_private_ones(tmp_path):
+    out = tmp_path / "out"
+    previous = os.umask(0o022)
+    try:
+        with staged_output(out) as staging:
+            (staging / "a.txt").write_text("a")
+    finally:
+        os.umask(previous)
+    assert out.stat().st_mode & 0o777 == 0o755

@@ -1,0 +1,62 @@
+"""The xacro model reaches an installed package: build a wheel, install it, load the arm."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_wheel_carries_the_xacro_and_the_installed_package_finds_it(tmp_path):
+    source = tmp_path / "src"
+    source.mkdir()
+    for name in ("pyproject.toml", "README.md"):
+        shutil.copy(ROOT / name, source / name)
+    for folder in ("rrp_pin", "urdf"):
+        shutil.copytree(
+            ROOT / folder, source / folder, ignore=shutil.ignore_patterns("__pycache__")
+        )
+    pip = [sys.executable, "-m", "pip", "--disable-pip-version-check", "-q"]
+    subprocess.run(
+        [
+            *pip,
+            "wheel",
+            "--no-deps",
+            "--no-build-isolation",
+            "-w",
+            str(tmp_path / "dist"),
+            str(source),
+        ],
+        check=True,
+        capture_output=True,
+    )
+    (wheel,) = (tmp_path / "dist").glob("rrp_pin-*.whl")
+    assert "rrp_pin/urdf/rrp.urdf.xacro" in zipfile.ZipFile(wheel).namelist()
+
+    site = tmp_path / "site"
+    subprocess.run(
+        [*pip, "install", "--no-deps", "--target", str(site), str(wheel)],
+        check=True,
+        capture_output=True,
+    )
+    probe = (
+        "import rrp_pin, rrp_pin.model as m; "
+        "arm = rrp_pin.build_arm(d1=0.2); "
+        "print(rrp_pin.__file__); print(m.xacro_file()); print(arm.fk(arm.params.home).tolist())"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", probe],
+        cwd=tmp_path,
+        env={"PYTHONPATH": str(site), "PATH": "/usr/bin:/bin"},
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    package_file, xacro_path, home = result.stdout.splitlines()
+    assert Path(package_file).is_relative_to(site)
+    assert Path(xacro_path) == site / "rrp_pin" / "urdf" / "rrp.urdf.xacro"
+    assert home == "[0.125, 0.0, 0.2]"
