@@ -110,3 +110,19 @@ def test_unknown_xacro_arg_is_refused():
 def test_bad_params_raise(params, message):
     with pytest.raises(rrp_pin.InvalidValueError, match=message):
         ArmParams(**params)
+
+
+@pytest.mark.parametrize(("a2", "count"), [(0.0, 4), (0.04, 5)])
+def test_visual_geometry_loads_into_pinocchio(a2, count):
+    arm = rrp_pin.build_arm(a2=a2)
+    visuals = pin.buildGeomFromUrdfString(arm.model, arm.urdf, pin.GeometryType.VISUAL)
+    assert visuals.ngeoms == count
+    parents = sorted({arm.model.frames[g.parentFrame].name for g in visuals.geometryObjects})
+    assert parents == ["base", "link1", "link2", "link3"]
+    data = visuals.createData()
+    pin.updateGeometryPlacements(
+        arm.model, arm.model.createData(), visuals, data, np.array(arm.params.home)
+    )
+    rod = next(i for i, g in enumerate(visuals.geometryObjects) if g.name.startswith("link3"))
+    # The rod's middle is half a link behind the tip at home.
+    np.testing.assert_allclose(data.oMg[rod].translation, [arm.params.s3_max / 2, 0, arm.params.d1])
