@@ -5,7 +5,7 @@ The workflow: :func:`build_arm` makes the RRP arm from its xacro model, a :class
 :class:`Analysis` of holding efforts sample by sample along the path.
 """
 
-from rrp_pin.analysis import Analysis, Peak, ResultCheckError, analyze
+from rrp_pin.analysis import Analysis, Peak, analyze
 from rrp_pin.arm import Arm, build_arm
 from rrp_pin.case import Case, seed_case
 from rrp_pin.config import load_config
@@ -14,6 +14,7 @@ from rrp_pin.errors import (
     ConfigError,
     InvalidValueError,
     ModelBuildError,
+    ResultCheckError,
     RRPError,
     UnreachableError,
 )

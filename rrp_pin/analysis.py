@@ -15,22 +15,12 @@ from numpy.typing import NDArray
 from rrp_pin import kinematics
 from rrp_pin.arm import Arm, build_arm
 from rrp_pin.case import Case
-from rrp_pin.errors import RRPError
+from rrp_pin.errors import InvalidValueError, ResultCheckError
 from rrp_pin.profile import TrapezoidalProfile
 
-__all__ = ["Analysis", "Peak", "ResultCheckError", "analyze"]
+__all__ = ["Analysis", "Peak", "analyze"]
 
 Array = NDArray[np.float64]
-
-
-class ResultCheckError(RRPError):
-    """An :class:`Analysis` failed one of its own consistency checks."""
-
-    def __init__(self, what: str, error: float, tol: float) -> None:
-        self.what = what
-        self.error = error
-        self.tol = tol
-        super().__init__(f"result check failed: {what} off by {error:.3g} (tolerance {tol:.3g})")
 
 
 @dataclass(frozen=True)
@@ -171,7 +161,7 @@ def analyze(case: Case | None = None, arm: Arm | None = None) -> Analysis:
     if arm is None:
         arm = build_arm(**vars(case.arm))
     elif arm.params != case.arm:
-        raise RRPError(f"the arm was built for {arm.params}, the case needs {case.arm}")
+        raise InvalidValueError("arm", arm.params, f"an arm built for the case's {case.arm}")
     profile = case.profile()
     t = profile.sample_times(case.rate_hz)
     p = case.path().point(profile.position(t))

@@ -11,7 +11,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from rrp_pin.errors import InvalidValueError, RRPError
+from rrp_pin.errors import InvalidValueError, ResultCheckError, RRPError
 
 __all__ = ["EXIT_BAD_INPUT", "EXIT_INTERNAL", "main"]
 
@@ -82,6 +82,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     debug = "--debug" in (sys.argv[1:] if argv is None else argv)
     try:
         return _run(_parser().parse_args(argv))
+    except ResultCheckError as error:
+        print(f"internal error: {error}; nothing was written", file=sys.stderr)
+        return EXIT_INTERNAL
     except RRPError as error:
         print(f"error: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -15,6 +15,7 @@ __all__ = [
     "InvalidValueError",
     "ModelBuildError",
     "RRPError",
+    "ResultCheckError",
     "UnreachableError",
 ]
 
@@ -165,3 +166,23 @@ class ModelBuildError(RRPError):
         self.source = source
         self.reason = reason
         super().__init__(f"cannot build a model from {source}: {reason}")
+
+
+class ResultCheckError(RRPError):
+    """An analysis result failed one of its own consistency checks.
+
+    Parameters
+    ----------
+    what
+        The check that failed.
+    error
+        How far off the result was.
+    tol
+        The tolerance it had.
+    """
+
+    def __init__(self, what: str, error: float, tol: float) -> None:
+        self.what = what
+        self.error = error
+        self.tol = tol
+        super().__init__(f"result check failed: {what} off by {error:.3g} (tolerance {tol:.3g})")

@@ -203,5 +203,8 @@ def test_unreachable_path_names_the_first_bad_sample():
 
 def test_arm_must_match_the_case(seed_arm):
     case = rrp_pin.Case(arm=rrp_pin.ArmParams(d1=0.2))
-    with pytest.raises(rrp_pin.RRPError, match=r"the arm was built for"):
+    with pytest.raises(
+        rrp_pin.InvalidValueError,
+        match=r"arm = ArmParams\(d1=0.125.*expected an arm built for the case's ArmParams\(d1=0.2",
+    ):
         rrp_pin.analyze(case, seed_arm)

@@ -179,3 +179,37 @@ def test_out_must_be_a_folder(tmp_path):
     result = run(cwd=tmp_path)
     assert result.returncode == 2
     assert result.stderr.strip() == "error: --out = 'out': expected a folder (this is a file)"
+
+
+def test_internal_errors_exit_1_with_one_line_and_debug_shows_the_traceback(
+    tmp_path, monkeypatch, capsys
+):
+    from rrp_pin import cli
+    from rrp_pin.analysis import Analysis
+    from rrp_pin.errors import ResultCheckError
+
+    def failing_check(self, **_):
+        raise ResultCheckError("tip points against the path", 1.0, 1e-9)
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(Analysis, "check", failing_check)
+    assert cli.main([]) == 1
+    assert not (tmp_path / "out").exists()
+    assert capsys.readouterr().err == (
+        "internal error: result check failed: tip points against the path off by 1 "
+        "(tolerance 1e-09); nothing was written\n"
+    )
+
+    def broken_writer(*_):
+        raise OSError("disk full")
+
+    monkeypatch.setattr("rrp_pin.output.write_reactions_csv", broken_writer)
+    monkeypatch.setattr(Analysis, "check", lambda self, **_: None)
+    assert cli.main([]) == 1
+    assert not (tmp_path / "out").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+    assert capsys.readouterr().err == (
+        "internal error: OSError: disk full (run again with --debug for the traceback)\n"
+    )
+    with pytest.raises(OSError, match="disk full"):
+        cli.main(["--debug"])
