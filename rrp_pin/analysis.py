@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from rrp_pin import kinematics
+from rrp_pin import kinematics, workspace
 from rrp_pin.arm import Arm, build_arm
 from rrp_pin.case import Case
 from rrp_pin.errors import InvalidValueError, ResultCheckError
@@ -153,7 +153,8 @@ def analyze(case: Case | None = None, arm: Arm | None = None) -> Analysis:
     Raises
     ------
     UnreachableError, AxisSingularityError
-        If a sample of the path lies out of reach or on the theta1 axis.
+        If any point of the path (not only a sample) lies out of reach or on the theta1
+        axis; the error names the first such point and when the tip would get there.
     InvalidValueError
         If the rate is not a positive number.
     """
@@ -162,10 +163,11 @@ def analyze(case: Case | None = None, arm: Arm | None = None) -> Analysis:
         arm = build_arm(**vars(case.arm))
     elif arm.params != case.arm:
         raise InvalidValueError("arm", arm.params, f"an arm built for the case's {case.arm}")
-    profile = case.profile()
+    profile, path = case.profile(), case.path()
+    workspace.check_path(path, profile, case.arm.d1, case.arm.stroke)
     t = profile.sample_times(case.rate_hz)
-    p = case.path().point(profile.position(t))
-    kinematics.check_workspace(p, case.arm.d1, case.arm.stroke, times_s=t)
+    p = path.point(profile.position(t))
+    workspace.check_points(p, case.arm.d1, case.arm.stroke, times_s=t)
     q = kinematics.ik(p, case.arm.d1)
     return Analysis(
         case=case,

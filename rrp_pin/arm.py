@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from rrp_pin import kinematics
+from rrp_pin import kinematics, workspace
 from rrp_pin._validate import as_batch, as_vector, restore_shape
 from rrp_pin.errors import InvalidValueError, ModelBuildError
 from rrp_pin.model import ArmParams, render_urdf
@@ -114,7 +114,7 @@ class Arm:
             If a point lies on the theta1 axis.
         """
         ps, single = as_batch("p", p)
-        kinematics.check_workspace(
+        workspace.check_points(
             ps, self.params.d1, self.params.stroke, reach_tol_m=reach_tol_m, axis_tol_m=axis_tol_m
         )
         return restore_shape(kinematics.ik(ps, self.params.d1), single)

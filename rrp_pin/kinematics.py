@@ -11,11 +11,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from rrp_pin.errors import AxisSingularityError, UnreachableError
-
 __all__ = [
     "arm_direction",
-    "check_workspace",
     "fk",
     "ik",
     "tip_jacobian",
@@ -53,7 +50,7 @@ def fk(q: ArrayLike, d1: float) -> Array:
 def ik(p: ArrayLike, d1: float) -> Array:
     """Joint values ``(theta1, theta2, s3)`` for tip points [m], branch theta2 in [-pi/2, pi/2].
 
-    No reach check is made here: see :func:`check_workspace`.
+    No reach check is made here: see :func:`rrp_pin.workspace.check_points`.
     """
     p = np.asarray(p, dtype=float)
     x, y, h = p[..., 0], p[..., 1], p[..., 2] - d1
@@ -71,53 +68,3 @@ def tip_jacobian(q: ArrayLike) -> Array:
     u, du1, du2 = arm_direction(q[..., 0], q[..., 1])
     s3 = q[..., 2, np.newaxis]
     return np.stack([s3 * du1, s3 * du2, u], axis=-1)
-
-
-def check_workspace(
-    p: ArrayLike,
-    d1: float,
-    stroke: tuple[float, float],
-    *,
-    reach_tol_m: float = 1e-12,
-    axis_tol_m: float = 1e-12,
-    times_s: ArrayLike | None = None,
-) -> None:
-    """Raise if any tip point is out of reach or on the theta1 axis.
-
-    Parameters
-    ----------
-    p
-        Tip points [m], shape ``(3,)`` or ``(N, 3)``.
-    d1
-        Height of R2 [m].
-    stroke
-        ``(a2, s3_max)`` [m]: the range s3 may take.
-    reach_tol_m
-        How far [m] beyond the stroke a point may lie and still count as reachable.
-    axis_tol_m
-        Points closer than this [m] to the theta1 axis count as on it.
-    times_s
-        Sample times [s] of the points, used to say where a bad point lies.
-
-    Raises
-    ------
-    AxisSingularityError
-        For the first point on the theta1 axis.
-    UnreachableError
-        For the first point whose distance from R2 lies outside the stroke.
-    """
-    points = np.atleast_2d(np.asarray(p, dtype=float))
-    times = None if times_s is None else np.atleast_1d(np.asarray(times_s, dtype=float))
-    axis_distance = np.hypot(points[:, 0], points[:, 1])
-    reach = np.hypot(axis_distance, points[:, 2] - d1)
-    lo, hi = stroke
-    on_axis = axis_distance <= axis_tol_m
-    outside = (reach < lo - reach_tol_m) | (reach > hi + reach_tol_m)
-    bad = np.flatnonzero(on_axis | outside)
-    if bad.size == 0:
-        return
-    i = int(bad[0])
-    where = {"time_s": float(times[i])} if times is not None else {"index": i}
-    if on_axis[i]:
-        raise AxisSingularityError(points[i], axis_distance[i], **where)
-    raise UnreachableError(points[i], reach[i], stroke, **where)

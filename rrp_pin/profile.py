@@ -102,6 +102,19 @@ class TrapezoidalProfile:
         decel = self.length_m - 0.5 * a * (total - t) ** 2
         return np.select([t <= t1, t <= t2], [accel, cruise], decel)
 
+    def time_at(self, s_m: ArrayLike) -> Array:
+        """Time [s] at which the motion has covered ``s_m`` [m] (inverse of :meth:`position`).
+
+        Distances are clamped to ``[0, length_m]``.
+        """
+        s = np.clip(np.asarray(s_m, dtype=float), 0.0, self.length_m)
+        a, t1 = self.a_max_mps2, self.t1_s
+        s1 = 0.5 * a * t1**2
+        accel = np.sqrt(2 * s / a)
+        cruise = t1 + (s - s1) / self.v_peak_mps if self.v_peak_mps > 0 else 0.0 * s
+        decel = self.duration_s - np.sqrt(2 * np.maximum(self.length_m - s, 0.0) / a)
+        return np.select([s <= s1, s <= self.length_m - s1], [accel, cruise], decel)
+
     def sample_times(
         self, rate_hz: float, *, merge_tol_s: float = 1e-9, max_samples: int = 1_000_000
     ) -> Array:

@@ -194,11 +194,24 @@ def test_peaks_are_the_largest_magnitudes(seed_analysis):
     assert peaks[("theta2", "force")].value == pytest.approx(-2.1323907, abs=1e-7)
 
 
-def test_unreachable_path_names_the_first_bad_sample():
+def test_unreachable_path_names_the_first_bad_point_and_time():
+    # From home straight outwards: the tip leaves the stroke right after the start.
     case = rrp_pin.Case(end_m=(0.2, 0.0, 0.125))
-    with pytest.raises(rrp_pin.UnreachableError, match=r"at t = 0.1 s is out of reach") as info:
+    with pytest.raises(
+        rrp_pin.UnreachableError, match=r"point \(125, 0, 125\) mm at t = 7.3"
+    ) as info:
         rrp_pin.analyze(case)
-    assert info.value.time_s == pytest.approx(0.1)
+    assert info.value.time_s == pytest.approx(np.sqrt(2 * 1e-12 / 0.0375), rel=1e-3)
+
+
+def test_axis_crossing_between_samples_is_caught():
+    # Through the z axis at the middle of the path, at t = T/2 = 4.633 s, between samples.
+    case = rrp_pin.Case(start_m=(0.05, 0.05, 0.125), end_m=(-0.05, -0.05, 0.125))
+    assert not np.any(np.isclose(case.profile().sample_times(10.0), case.profile().duration_s / 2))
+    with pytest.raises(
+        rrp_pin.AxisSingularityError, match=r"point \(0, 0, 125\) mm at t = 4.633 s"
+    ):
+        rrp_pin.analyze(case)
 
 
 def test_arm_must_match_the_case(seed_arm):

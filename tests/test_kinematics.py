@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 from independent import jacobian, random_configurations
 
-import rrp_pin
 from rrp_pin import kinematics
 
 
@@ -37,34 +36,3 @@ def test_tip_jacobian_is_the_derivative_of_fk(rng):
     for q in random_configurations(rng, 20, (0.0, 0.125)):
         expected = jacobian(lambda x: kinematics.fk(x, 0.125), q)
         np.testing.assert_allclose(kinematics.tip_jacobian(q), expected, atol=1e-9)
-
-
-def test_check_workspace_accepts_the_stroke_ends():
-    kinematics.check_workspace([[0.125, 0, 0.125], [0.0, 0.04, 0.125]], 0.125, (0.04, 0.125))
-
-
-def test_check_workspace_names_the_first_bad_point_and_its_time():
-    points = [[0.1, 0.0, 0.125], [0.01, 0.0, 0.125], [0.0, 0.0, 0.3]]
-    with pytest.raises(rrp_pin.UnreachableError) as info:
-        kinematics.check_workspace(points, 0.125, (0.02, 0.125), times_s=[0.0, 0.5, 1.0])
-    assert str(info.value) == (
-        "point (10, 0, 125) mm at t = 0.5 s is out of reach: it needs s3 = 10 mm but the "
-        "stroke is [20, 125] mm; move the point or change a2/s3_max"
-    )
-    assert info.value.stroke_m == (0.02, 0.125)
-    assert info.value.time_s == 0.5
-
-
-def test_check_workspace_rejects_the_theta1_axis():
-    with pytest.raises(
-        rrp_pin.AxisSingularityError,
-        match=r"point \(0, 0, 200\) mm at index 0 is on the theta1 axis",
-    ):
-        kinematics.check_workspace([0.0, 0.0, 0.2], 0.125, (0.0, 0.125))
-
-
-def test_reach_tolerance_is_a_keyword():
-    beyond = [0.125 + 1e-7, 0.0, 0.125]
-    with pytest.raises(rrp_pin.UnreachableError):
-        kinematics.check_workspace(beyond, 0.125, (0.0, 0.125))
-    kinematics.check_workspace(beyond, 0.125, (0.0, 0.125), reach_tol_m=1e-6)

@@ -116,3 +116,12 @@ def test_bad_rates_raise():
         match=r"rate = 1000000000.0: expected at most 4\d+ Hz over T = 2.37979 s",
     ):
         SEED.sample_times(1e9)
+
+
+def test_time_at_inverts_position():
+    for profile in (
+        TrapezoidalProfile(0.03125, 0.016, 0.0375),
+        TrapezoidalProfile(0.004, 0.016, 0.0375),
+    ):
+        t = np.linspace(0, profile.duration_s, 101)
+        np.testing.assert_allclose(profile.time_at(profile.position(t)), t, atol=1e-6)
