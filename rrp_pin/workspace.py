@@ -103,7 +103,8 @@ def _first_tau(
             (_first_inside(rel, delta, math.nextafter(stroke[0] - reach_tol_m, 0)), False)
         )
     found = [(tau, on_axis) for tau, on_axis in candidates if tau is not None]
-    return min(found) if found else None
+    # The earliest point; at a tie, the axis (as check_points does).
+    return min(found, key=lambda c: (c[0], not c[1])) if found else None
 
 
 def first_exit(

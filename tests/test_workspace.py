@@ -96,3 +96,10 @@ def test_reach_tolerance_is_a_keyword():
     with pytest.raises(rrp_pin.UnreachableError):
         workspace.check_points(beyond, 0.125, (0.0, 0.125))
     workspace.check_points(beyond, 0.125, (0.0, 0.125), reach_tol_m=1e-6)
+
+
+def test_a_point_on_the_axis_and_out_of_reach_is_reported_as_on_the_axis():
+    path = StraightPath([0.0, 0.0, 0.4], [0.1, 0.0, 0.4])
+    exit_ = workspace.first_exit(path, 0.125, (0.0, 0.125))
+    assert exit_.on_axis
+    assert exit_.s_m == 0.0
