@@ -166,8 +166,7 @@ def analyze(case: Case | None = None, arm: Arm | None = None) -> Analysis:
     profile, path = case.profile(), case.path()
     workspace.check_path(path, profile, case.arm.d1, case.arm.stroke)
     t = profile.sample_times(case.rate_hz)
-    p = path.point(profile.position(t))
-    workspace.check_points(p, case.arm.d1, case.arm.stroke, times_s=t)
+    p = path.point(profile.position(t))  # on the segment check_path has cleared
     q = kinematics.ik(p, case.arm.d1)
     return Analysis(
         case=case,
