@@ -1,31 +1,42 @@
-# rrp-pin: `make analyze` runs the seed case into out/, `make test` runs lint and the tests.
-# Both create the virtual environment .venv and install the project into it when needed.
+# rrp-pin: `make analyze` runs the seed case into out/, `make test` runs lint, the docs site
+# build (strict) and the tests on every core. Both create the virtual environment .venv and
+# install the project into it when needed (analyze: the package; test: with its test extra).
 
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+TEST_STAMP := $(VENV)/.installed-test
+PIP := $(BIN)/python -m pip install --quiet --disable-pip-version-check
 
-.PHONY: analyze test lint format clean
+.PHONY: analyze test lint docs format clean
 
-$(STAMP): pyproject.toml
+$(BIN)/python:
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "rrp-pin needs Python 3.11 or newer; run make PYTHON=python3.11")'
-	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --upgrade pip setuptools wheel
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --editable '.[test]'
+	$(PYTHON) -m venv $(VENV)
+
+$(STAMP): pyproject.toml | $(BIN)/python
+	$(PIP) --editable .
 	touch $(STAMP)
+
+$(TEST_STAMP): pyproject.toml | $(BIN)/python
+	$(PIP) --editable '.[test]'
+	touch $(STAMP) $(TEST_STAMP)
 
 analyze: $(STAMP)
 	$(BIN)/python scripts/analyze.py
 
-lint: $(STAMP)
+lint: $(TEST_STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
-test: lint
-	$(BIN)/python -m pytest
+docs: $(TEST_STAMP)
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet
 
-format: $(STAMP)
+test: lint docs
+	$(BIN)/python -m pytest -n auto
+
+format: $(TEST_STAMP)
 	$(BIN)/ruff format .
 	$(BIN)/ruff check --fix .
 

@@ -1,25 +1,33 @@
 """rrp-pin: quasi-static force analysis of serial arms on Pinocchio.
 
-The workflow: :func:`build_arm` makes the RRP arm from its xacro model, a :class:`Case`
-(or :func:`load_config`) says what to analyse, :func:`analyze` returns an
-:class:`Analysis` of holding efforts sample by sample along the path. Then
-:func:`make_figures` plots it, :func:`scene_html` draws it in 3D (meshcat),
-:func:`report_markdown` writes it up, :func:`size_actuators` sizes the actuators, and
-:func:`write_artifacts` writes every output file. Other robots come in through a
-:class:`RobotSpec` as the case's arm (:func:`load_robot`); :func:`envelope` maps the RRP
-arm's efforts over its whole workspace.
+The workflow: :func:`analyze` takes a :class:`Case` (the seed's by default, or a config
+file's, :func:`load_config`) and returns an :class:`Analysis` of holding efforts sample by
+sample along the path, with the actuator sizing; ``Analysis.to_dataframe()`` gives its
+table. Then :func:`make_figures` plots it, :func:`make_scene` draws it in 3D (meshcat),
+:func:`report_markdown` writes it up, and :func:`write_artifacts` writes every output
+file. :func:`build_arm` makes the RRP arm from its xacro model; other robots come in
+through a :class:`RobotSpec` as the case's arm (:func:`load_robot`); :func:`envelope` maps
+the RRP arm's efforts over its whole workspace.
+
+The package runs in stages, and imports run one way, from the later stage to the earlier:
+:mod:`rrp_pin.model` (robots and their statics) <- :mod:`rrp_pin.motion` (path, profile,
+joints along it) <- :mod:`rrp_pin.design` (sizing, envelope) <- the case, its config and
+the analysis (:mod:`~rrp_pin.case`, :mod:`~rrp_pin.config`, :mod:`~rrp_pin.analysis`,
+:mod:`~rrp_pin.result`, :mod:`~rrp_pin.describe`) <- :mod:`rrp_pin.outputs` <- the
+command line (:mod:`~rrp_pin.cli`). :mod:`~rrp_pin.errors` serves them all. Importing
+the package loads neither Pinocchio, matplotlib nor meshcat.
 """
 
-from rrp_pin.analysis import Analysis, Peak, analyze
-from rrp_pin.arm import Arm, build_arm
-from rrp_pin.artifacts import Written, write_artifacts
+from rrp_pin.analysis import analyze
 from rrp_pin.case import Case, seed_case
 from rrp_pin.config import load_config
-from rrp_pin.envelope import Envelope, envelope
+from rrp_pin.design.envelope import Envelope, envelope
+from rrp_pin.design.sizing import Sizing, size_actuators
 from rrp_pin.errors import (
     AxisSingularityError,
     ConfigError,
     InvalidValueError,
+    MissingExtraError,
     ModelBuildError,
     RenderError,
     ResultCheckError,
@@ -27,14 +35,18 @@ from rrp_pin.errors import (
     TrackingError,
     UnreachableError,
 )
-from rrp_pin.model import ArmParams
-from rrp_pin.path import StraightPath
-from rrp_pin.plots import make_figures
-from rrp_pin.profile import TrapezoidalProfile
-from rrp_pin.report import report_markdown
-from rrp_pin.robot import Robot, RobotSpec, load_robot
-from rrp_pin.scene import scene_html
-from rrp_pin.sizing import Sizing, size_actuators
+from rrp_pin.model import Arm, ArmParams, Robot, RobotSpec, build_arm, load_robot
+from rrp_pin.motion import StraightPath, TrapezoidalProfile
+from rrp_pin.outputs import (
+    Scene,
+    Written,
+    make_figures,
+    make_scene,
+    report_markdown,
+    scene_html,
+    write_artifacts,
+)
+from rrp_pin.result import Analysis, Peak
 
 __all__ = [
     "Analysis",
@@ -45,6 +57,7 @@ __all__ = [
     "ConfigError",
     "Envelope",
     "InvalidValueError",
+    "MissingExtraError",
     "ModelBuildError",
     "Peak",
     "RRPError",
@@ -52,6 +65,7 @@ __all__ = [
     "ResultCheckError",
     "Robot",
     "RobotSpec",
+    "Scene",
     "Sizing",
     "StraightPath",
     "TrackingError",
@@ -64,6 +78,7 @@ __all__ = [
     "load_config",
     "load_robot",
     "make_figures",
+    "make_scene",
     "report_markdown",
     "scene_html",
     "seed_case",

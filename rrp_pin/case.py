@@ -10,10 +10,10 @@ from numpy.typing import ArrayLike
 
 from rrp_pin._validate import as_positive, as_vector, check_metres
 from rrp_pin.errors import InvalidValueError
-from rrp_pin.model import ArmParams
-from rrp_pin.path import StraightPath
-from rrp_pin.profile import TrapezoidalProfile
-from rrp_pin.robot import RobotSpec
+from rrp_pin.model.params import ArmParams
+from rrp_pin.model.robot import RobotSpec
+from rrp_pin.motion.path import StraightPath
+from rrp_pin.motion.profile import TrapezoidalProfile
 
 __all__ = ["SEED_MOVE_M", "Case", "seed_case"]
 

@@ -1,4 +1,4 @@
-"""The command line behind ``scripts/analyze.py``.
+"""The command line: ``rrp-pin``, ``python -m rrp_pin`` and ``scripts/analyze.py`` are this.
 
 Exit status 0 on success, 2 on bad input (one line on stderr, nothing written), 1 on an
 unexpected internal error (one line; ``--debug`` shows the traceback).
@@ -31,16 +31,23 @@ class _Parser(argparse.ArgumentParser):
         raise _UsageError(f"{message}; see '{self.prog} --help'")
 
 
-def _parser() -> argparse.ArgumentParser:
+def _parser(prog: str) -> argparse.ArgumentParser:
     parser = _Parser(
-        prog="analyze.py",
+        prog=prog,
         description=(
-            "Quasi-static holding efforts of the RRP arm along a straight path "
-            "(gravity and a tip force), computed with Pinocchio."
+            "Quasi-static holding efforts of a serial arm along a straight path of its tip "
+            "(gravity and a tip force), computed with Pinocchio: the spherical RRP arm of "
+            "the seed report ([arm] in the config), or any robot from a URDF file or "
+            "example-robot-data ([robot]). Writes reactions.csv, the analysed URDF, plots, "
+            "report.md, summary.json and a 3D scene.html into the output folder."
         ),
+        epilog="Config keys and outputs: docs/usage.md. Exit status 2 on bad input.",
     )
     parser.add_argument(
-        "--config", type=Path, help="TOML config (CONTRACT schema); default: the seed case"
+        "--config",
+        type=Path,
+        help="TOML config ([arm] or [robot], [load], [path], [profile], [limits]); "
+        "default: the seed case",
     )
     parser.add_argument(
         "--out", type=Path, default=Path("out"), help="output folder (default: out)"
@@ -71,7 +78,7 @@ def _import_heavy_modules() -> None:
     import meshcat  # noqa: F401
     import pinocchio  # noqa: F401
 
-    from rrp_pin.scene import meshcat_visualizer_class
+    from rrp_pin.outputs.scene import meshcat_visualizer_class
 
     meshcat_visualizer_class()
 
@@ -79,8 +86,8 @@ def _import_heavy_modules() -> None:
 def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
     from rrp_pin.case import seed_case
     from rrp_pin.config import load_config
-    from rrp_pin.envelope import not_for_robots
-    from rrp_pin.model import ArmParams
+    from rrp_pin.design.envelope import not_for_robots
+    from rrp_pin.model.params import ArmParams
 
     out: Path = args.out
     if out.exists() and not out.is_dir():
@@ -91,10 +98,10 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
     with clock.stage("imports"):
         _import_heavy_modules()
         from rrp_pin.analysis import analyze
-        from rrp_pin.arm import build_arm
-        from rrp_pin.artifacts import write_artifacts
-        from rrp_pin.robot import load_robot
-        from rrp_pin.summary import summary
+        from rrp_pin.describe import summary
+        from rrp_pin.model.arm import build_arm
+        from rrp_pin.model.robot import load_robot
+        from rrp_pin.outputs.artifacts import write_artifacts
     with clock.stage("model"):
         is_rrp = isinstance(case.arm, ArmParams)
         arm = build_arm(**vars(case.arm)) if is_rrp else load_robot(case.arm)  # type: ignore[arg-type]
@@ -123,17 +130,19 @@ def _one_line(error: BaseException) -> str:
     return " ".join(str(error).split())
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def main(argv: Sequence[str] | None = None, *, prog: str = "rrp-pin") -> int:
     """Run the analysis command line; return the exit status.
 
     Parameters
     ----------
     argv
         Arguments without the program name; ``sys.argv[1:]`` when omitted.
+    prog
+        The command's name in usage and error messages.
     """
     debug = "--debug" in (sys.argv[1:] if argv is None else argv)
     try:
-        return _run(_parser().parse_args(argv), Stopwatch())
+        return _run(_parser(prog).parse_args(argv), Stopwatch())
     except ResultCheckError as error:
         print(f"internal error: {_one_line(error)}; nothing was written", file=sys.stderr)
         return EXIT_INTERNAL

@@ -14,10 +14,11 @@ from pathlib import Path
 
 from rrp_pin.case import Case
 from rrp_pin.errors import ConfigError, InvalidValueError
-from rrp_pin.model import ArmParams
-from rrp_pin.robot import RobotSpec
+from rrp_pin.model.params import ArmParams
+from rrp_pin.model.robot import RobotSpec
+from rrp_pin.motion.path import StraightPath
 
-__all__ = ["SCHEMA", "KeySpec", "load_config", "parse_config"]
+__all__ = ["SCHEMA", "KeySpec", "case_as_config", "load_config", "parse_config"]
 
 
 @dataclass(frozen=True)
@@ -213,3 +214,38 @@ def load_config(path: str | Path) -> Case:
     except tomllib.TOMLDecodeError as error:
         raise ConfigError(source, f"not valid TOML ({error})", "fix the syntax there") from None
     return parse_config(data, source)
+
+
+def case_as_config(case: Case, path: StraightPath | None = None) -> dict[str, dict[str, object]]:
+    """The config (CONTRACT's schema, SI units) that :func:`parse_config` turns into ``case``.
+
+    Keys whose value is a default behaviour (``None``: no start point, the URDF's effort
+    limits) are left out, as in a config that does not give them; a URDF path is made
+    absolute.
+
+    Parameters
+    ----------
+    case
+        The case.
+    path
+        Its resolved path: when given, ``[path] start`` and ``end`` are its end points
+        (so that a robot's start, found from ``q_start``, is explicit too).
+    """
+    arm_table = "robot" if isinstance(case.arm, RobotSpec) else "arm"
+    out: dict[str, dict[str, object]] = {}
+    for table, keys in SCHEMA.items():
+        if table in ("arm", "robot") and table != arm_table:
+            continue
+        source = case.arm if table == arm_table else case
+        values: dict[str, object] = {}
+        for key, spec in keys.items():
+            value = getattr(source, spec.field)
+            if path is not None and spec.field in ("start_m", "end_m"):
+                value = getattr(path, spec.field).tolist()
+            if key == "urdf" and value is not None:
+                value = str(Path(value).resolve())  # the config may be read from elsewhere
+            if value is not None:
+                values[key] = list(value) if isinstance(value, tuple) else value
+        if values:
+            out[table] = values
+    return out

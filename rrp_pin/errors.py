@@ -13,6 +13,7 @@ __all__ = [
     "AxisSingularityError",
     "ConfigError",
     "InvalidValueError",
+    "MissingExtraError",
     "ModelBuildError",
     "RRPError",
     "RenderError",
@@ -242,4 +243,27 @@ class TrackingError(RRPError):
             f"{_fmt_point_mm(self.point_m)}): the closest pose found is "
             f"{1e3 * residual_m:.3g} mm away; the point is out of reach or past a joint "
             "limit: shorten the path or change q_start"
+        )
+
+
+class MissingExtraError(RRPError, ImportError):
+    """An optional dependency a feature needs is not installed.
+
+    Parameters
+    ----------
+    package
+        The missing package, e.g. ``"pandas"``.
+    extra
+        The rrp-pin extra that installs it, e.g. ``"notebook"``.
+    feature
+        What needs it, e.g. ``"Analysis.to_dataframe"``.
+    """
+
+    def __init__(self, package: str, extra: str, feature: str) -> None:
+        self.package = package
+        self.extra = extra
+        self.feature = feature
+        super().__init__(
+            f"{feature} needs {package}, which is not installed: "
+            f"pip install 'rrp-pin[{extra}]' (or pip install {package})"
         )

@@ -59,7 +59,7 @@ def _per_sample_loop(arm, qs: np.ndarray) -> np.ndarray:
 def bench_statics(count: int) -> None:
     """Time the three ways to get gravity + tip-force efforts of ``count`` configurations."""
     import rrp_pin
-    from rrp_pin import closed_form
+    from rrp_pin.model import closed_form
 
     arm = rrp_pin.build_arm()
     qs = _configurations(count)

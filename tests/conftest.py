@@ -49,9 +49,20 @@ def rng() -> np.random.Generator:
 
 
 @pytest.fixture(scope="session")
+def seed_out(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The output folder of the command line's seed run (no still), made once."""
+    from rrp_pin.cli import main
+
+    out = tmp_path_factory.mktemp("seed") / "out"
+    if main(["--no-still", "--out", str(out)]) != 0:
+        pytest.fail("the seed run failed")
+    return out
+
+
+@pytest.fixture(scope="session")
 def chromium() -> Path:
     """The Chromium that renders stills; required in CI (.ci/run installs it)."""
-    from rrp_pin.browser import find_chromium
+    from rrp_pin.outputs.browser import find_chromium
 
     found = find_chromium()
     require(found is not None, "Chromium (Debian package chromium) for the browser tests")

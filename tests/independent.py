@@ -27,6 +27,7 @@ OUTPUT_FILES = (
     "scene.html",
     "scene.png",
     "report.md",
+    "summary.json",
 )
 
 # A one-link arm for hand calculations: 2 kg at 0.25 m from a joint about -y (positive

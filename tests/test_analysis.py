@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 import rrp_pin
-from rrp_pin import closed_form, kinematics
-from rrp_pin.seed_table import load_appendix
+from rrp_pin.model import closed_form, kinematics
+from rrp_pin.outputs.seed_table import load_appendix
 
 ROOT = Path(__file__).resolve().parents[1]
 ERRATA = ROOT / "docs" / "seed-errata.md"
@@ -153,3 +153,25 @@ def test_arm_must_match_the_case(seed_arm):
         match=r"arm = ArmParams\(d1=0.125.*expected an arm built for the case's ArmParams\(d1=0.2",
     ):
         rrp_pin.analyze(case, seed_arm)
+
+
+def test_analyze_takes_a_config_file_or_an_arm_alone(tmp_path):
+    config = tmp_path / "case.toml"
+    config.write_text("[arm]\nm3 = 6.0\n[load]\nforce = [0, 0, 0]\n")
+    from_file = rrp_pin.analyze(config)
+    assert from_file.case == rrp_pin.Case(arm=rrp_pin.ArmParams(m3=6.0), force_world=(0, 0, 0))
+    assert rrp_pin.analyze(str(config)).case == from_file.case
+    heavy = rrp_pin.build_arm(m3=6.0)
+    on_arm = rrp_pin.analyze(arm=heavy)
+    assert on_arm.arm is heavy
+    assert on_arm.case == rrp_pin.Case(arm=heavy.params)
+    # The seed's path on a heavier link 3: the gravity part of f3 doubles, m3 g sin(theta2).
+    seed = rrp_pin.analyze()
+    np.testing.assert_allclose(on_arm.gravity[:, 2], 2 * seed.gravity[:, 2], rtol=1e-12)
+    expected = 6.0 * 9.81 * np.sin(on_arm.q[:, 1])
+    np.testing.assert_allclose(on_arm.gravity[:, 2], expected, rtol=1e-12)
+
+
+def test_analyze_names_a_missing_config_file(tmp_path):
+    with pytest.raises(rrp_pin.ConfigError, match="config file not found"):
+        rrp_pin.analyze(tmp_path / "none.toml")

@@ -1,37 +1,51 @@
-"""The command line, run as a user runs it: scripts/analyze.py in a subprocess."""
+"""The command line: scripts/analyze.py in a subprocess as a user runs it, and its entry point.
+
+The entry point ``rrp_pin.cli.main`` is what the script, ``rrp-pin`` and ``python -m
+rrp_pin`` call; most tests call it in this process (the same code, without the start-up of
+a new interpreter), a few run the real commands.
+"""
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import hashlib
-import os
+import io
 import re
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 import pytest
 from independent import OUTPUT_FILES
 
-from rrp_pin import closed_form, kinematics
-from rrp_pin.model import ArmParams
+from rrp_pin.model import ArmParams, closed_form, kinematics
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "scripts" / "analyze.py"
 
 
-def run(
-    *args: str, cwd: Path, env: dict[str, str] | None = None
-) -> subprocess.CompletedProcess[str]:
+def run_process(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    """``python scripts/analyze.py ARGS`` in a new interpreter, as a user runs it."""
     return subprocess.run(
-        [sys.executable, str(SCRIPT), *args],
-        cwd=cwd,
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=120,
+        [sys.executable, str(SCRIPT), *args], cwd=cwd, capture_output=True, text=True, timeout=120
     )
+
+
+def run(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    """The same command through its entry point in this process (what the script calls)."""
+    from rrp_pin import cli
+
+    stdout, stderr = io.StringIO(), io.StringIO()
+    with (
+        contextlib.chdir(cwd),
+        contextlib.redirect_stdout(stdout),
+        contextlib.redirect_stderr(stderr),
+    ):
+        status = cli.main(list(args), prog="analyze.py")
+    return subprocess.CompletedProcess(args, status, stdout.getvalue(), stderr.getvalue())
 
 
 def read_csv(path: Path) -> dict[str, np.ndarray]:
@@ -81,7 +95,7 @@ OUTPUTS = list(OUTPUT_FILES)
 
 
 def test_seed_run_writes_the_contract_outputs_and_summary(tmp_path, chromium):
-    result = run(cwd=tmp_path)
+    result = run_process(cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert result.stderr == ""
     out = tmp_path / "out"
@@ -95,9 +109,9 @@ def test_seed_run_writes_the_contract_outputs_and_summary(tmp_path, chromium):
     assert lines[-1] == "Wrote " + ", ".join(f"out/{name}" for name in OUTPUTS)
 
 
-def test_without_chromium_the_run_says_so_in_one_line_and_goes_on(tmp_path):
-    env = {**os.environ, "RRP_PIN_CHROMIUM": str(tmp_path / "no-such-browser")}
-    result = run(cwd=tmp_path, env=env)
+def test_without_chromium_the_run_says_so_in_one_line_and_goes_on(tmp_path, monkeypatch):
+    monkeypatch.setenv("RRP_PIN_CHROMIUM", str(tmp_path / "no-such-browser"))
+    result = run(cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert result.stderr == (
         "note: cannot render the scene still: no Chromium found; install Debian's chromium or "
@@ -279,6 +293,7 @@ BAD_INPUTS = {
 
 @pytest.mark.parametrize(("config", "message"), BAD_INPUTS.values(), ids=BAD_INPUTS.keys())
 def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, config, message):
+    """Through the entry point; the first case also through the script in a new process."""
     out = tmp_path / "out"
     out.mkdir()
     (out / "reactions.csv").write_text("an earlier good result\n")
@@ -290,7 +305,8 @@ def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, config, me
     elif isinstance(config, str):
         path.write_text(config)
     before = folder_digest(tmp_path)
-    result = run("--config", "case.toml", cwd=tmp_path)
+    first = message == next(iter(BAD_INPUTS.values()))[1]
+    result = (run_process if first else run)("--config", "case.toml", cwd=tmp_path)
     assert (result.returncode, result.stdout) == (2, "")
     assert result.stderr == f"error: {message}\n"
     assert folder_digest(tmp_path) == before
@@ -300,7 +316,7 @@ def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, config, me
 
 
 def test_usage_errors_are_one_line(tmp_path):
-    result = run("--bogus", cwd=tmp_path)
+    result = run_process("--bogus", cwd=tmp_path)
     assert result.returncode == 2
     assert (
         result.stderr.strip() == "error: unrecognized arguments: --bogus; see 'analyze.py --help'"
@@ -319,8 +335,8 @@ def test_internal_errors_exit_1_with_one_line_and_debug_shows_the_traceback(
     tmp_path, monkeypatch, capsys
 ):
     from rrp_pin import cli
-    from rrp_pin.analysis import Analysis
     from rrp_pin.errors import ResultCheckError
+    from rrp_pin.result import Analysis
 
     def failing_check(self, **_):
         raise ResultCheckError("tip points against the path", 1.0, 1e-9)
@@ -338,7 +354,7 @@ def test_internal_errors_exit_1_with_one_line_and_debug_shows_the_traceback(
         raise OSError("disk full")
 
     # Fails after reactions.csv and the plots are staged: still nothing may be written.
-    monkeypatch.setattr("rrp_pin.scene.scene_html", broken_scene)
+    monkeypatch.setattr("rrp_pin.outputs.scene.scene_html", broken_scene)
     monkeypatch.setattr(Analysis, "check", lambda self, **_: None)
     assert cli.main([]) == 1
     assert not (tmp_path / "out").exists()
@@ -418,13 +434,56 @@ def test_example_robot_configs_run_with_columns_named_after_the_joints(tmp_path,
     report = (tmp_path / "out" / "report.md").read_text()
     assert f"# Quasi-static holding efforts of the robot {robot}" in report
     assert "## Actuator sizing" in report
+    # Robot-neutral outputs: the URDF under the robot's own name, no seed-only sections.
+    urdf_name = ET.fromstring(_example_urdf(config).read_text()).get("name")
+    assert (tmp_path / "out" / f"{urdf_name}.urdf").read_text() == _example_urdf(config).read_text()
+    assert not (tmp_path / "out" / "rrp.urdf").exists()
+    assert f"from the URDF `{urdf_name}.urdf`" in report
+    assert "appendix" not in report.lower()
+    assert "## Comparison with the report" not in report
+    assert "## Data\n" in report
+
+
+def _example_urdf(config: Path) -> Path:
+    """The URDF file example-robot-data ships for a config's robot (found by its own path)."""
+    import tomllib
+    from importlib import metadata
+
+    name = tomllib.loads(config.read_text())["robot"]["example_robot_data"]
+    share = Path(str(metadata.distribution("example-robot-data").locate_file("cmeel.prefix")))
+    (found,) = [
+        p
+        for p in (share / "share" / "example-robot-data" / "robots").glob("*/urdf/*.urdf")
+        if p.stem in (name, f"{name}_robot")
+    ]
+    return found
+
+
+@pytest.mark.parametrize(
+    ("command", "prog"),
+    [
+        ([str(Path(sys.executable).with_name("rrp-pin"))], "rrp-pin"),
+        ([sys.executable, "-m", "rrp_pin"], "python -m rrp_pin"),
+    ],
+    ids=["console script", "python -m"],
+)
+def test_the_installed_commands_are_the_same_command_line(tmp_path, command, prog):
+    shown = subprocess.run([*command, "--help"], cwd=tmp_path, capture_output=True, text=True)
+    assert shown.returncode == 0, shown.stderr
+    assert shown.stdout.startswith(f"usage: {prog} [-h] [--config CONFIG] [--out OUT]")
+    text = " ".join(shown.stdout.split())
+    assert "any robot from a URDF file or example-robot-data ([robot])" in text
+    assert "--envelope" in text
+    bad = subprocess.run([*command, "--bogus"], cwd=tmp_path, capture_output=True, text=True)
+    assert (bad.returncode, bad.stdout) == (2, "")
+    assert bad.stderr == f"error: unrecognized arguments: --bogus; see '{prog} --help'\n"
 
 
 def test_envelope_flag_adds_the_map_and_is_for_the_rrp_arm_only(tmp_path):
     result = run("--envelope", "--no-still", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert result.stdout.splitlines()[-1].endswith(
-        "out/envelope.png, out/envelope.csv, out/report.md"
+        "out/envelope.png, out/envelope.csv, out/report.md, out/summary.json"
     )
     rows = (tmp_path / "out" / "envelope.csv").read_text().splitlines()
     assert len(rows) == 1 + 61 * 41

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import re
+import types
 import xml.dom.minidom
 from pathlib import Path
 
@@ -15,7 +17,7 @@ import rrp_pin
 from rrp_pin.case import Case
 from rrp_pin.config import SCHEMA
 from rrp_pin.model import ArmParams, xacro_file
-from rrp_pin.robot import RobotSpec
+from rrp_pin.model.robot import RobotSpec
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
@@ -92,10 +94,41 @@ def test_xacro_args_in_the_model_doc_are_the_files():
     }
 
 
-def test_the_api_page_names_everything_the_package_exports():
+def _documented_objects() -> list[object]:
+    """The objects the API page's mkdocstrings directives (``::: dotted.path``) render.
+
+    A module stands for the members its ``members`` option lists (else its ``__all__``).
+    """
     text = (DOCS / "api.md").read_text(encoding="utf-8")
-    missing = [name for name in rrp_pin.__all__ if f"`{name}" not in text]
+    out = []
+    for block in re.split(r"^(?=::: )", text, flags=re.MULTILINE)[1:]:
+        path = block.split()[1]
+        module_name, _, attribute = path.rpartition(".")
+        try:
+            target = importlib.import_module(path)
+        except ModuleNotFoundError:
+            target = getattr(importlib.import_module(module_name), attribute)
+        if isinstance(target, types.ModuleType):
+            listed = re.findall(r"^\s+- (\w+)$", block, flags=re.MULTILINE)
+            out += [getattr(target, name) for name in listed or target.__all__]
+        else:
+            out.append(target)
+    return out
+
+
+def test_the_api_reference_renders_everything_the_package_exports():
+    documented = _documented_objects()
+    missing = [n for n in rrp_pin.__all__ if not any(getattr(rrp_pin, n) is d for d in documented)]
     assert missing == []
+
+
+def test_the_docs_site_lists_every_page_and_builds_from_the_docs_folder():
+    import yaml
+
+    config = yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"))
+    pages = sorted(next(iter(entry.values())) for entry in config["nav"])
+    assert pages == sorted(p.name for p in DOCS.glob("*.md"))
+    assert config["strict"] is True
 
 
 @pytest.mark.parametrize("page", sorted([*DOCS.glob("*.md"), ROOT / "README.md"]), ids=str)
@@ -109,6 +142,9 @@ def test_the_notebook_is_committed_without_outputs_and_runs():
     notebook = nbformat.read(path, as_version=4)
     code = [c for c in notebook.cells if c.cell_type == "code"]
     assert all(c.outputs == [] and c.execution_count is None for c in code)
+    sources = "".join(c.source for c in code)
+    assert "iframe" not in sources
+    assert "|---" not in sources
     nbclient.NotebookClient(
         notebook, timeout=300, kernel_name="python3", resources={"metadata": {"path": DOCS}}
     ).execute()

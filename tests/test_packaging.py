@@ -46,7 +46,7 @@ def test_wheel_carries_the_xacro_and_the_installed_package_finds_it(tmp_path):
         capture_output=True,
     )
     probe = (
-        "import rrp_pin, rrp_pin.model as m, rrp_pin.seed_table as s; "
+        "import rrp_pin, rrp_pin.model as m, rrp_pin.outputs.seed_table as s; "
         "arm = rrp_pin.build_arm(d1=0.2); "
         "print(rrp_pin.__file__); print(m.xacro_file()); print(arm.fk(arm.params.home).tolist()); "
         "print(len(s.load_appendix()[0]))"

@@ -1,0 +1,175 @@
+"""An analysis in words and units: the console summary and its rich display in Jupyter.
+
+Units shown: mm and s; efforts in N·mm for the RRP arm's revolute joints (the seed's unit),
+N·m for those of other robots, N for prismatic joints. Every number is in SI inside.
+"""
+
+from __future__ import annotations
+
+import html as html_text
+from collections.abc import Iterable, Sequence
+from typing import TYPE_CHECKING
+
+from rrp_pin._markdown import table
+from rrp_pin.model.params import ArmParams
+
+if TYPE_CHECKING:
+    from rrp_pin.result import Analysis
+
+__all__ = [
+    "ROUNDING_SI",
+    "arm_text",
+    "case_line",
+    "effort_decimals",
+    "effort_scale",
+    "effort_symbol",
+    "html",
+    "markdown",
+    "peak_table",
+    "peak_values",
+    "summary",
+]
+
+ROUNDING_SI = 1e-9
+"""[N·m or N]: an effort below this in size is zero but for rounding, and shown as 0."""
+
+_SYMBOLS = {"theta1": "τ1", "theta2": "τ2", "s3": "f3"}
+_PART_TITLES = {"gravity": "gravity", "force": "tip force", "total": "total"}
+
+
+def effort_symbol(joint: str) -> str:
+    """The report's symbol for a joint's effort (``τ1, τ2, f3``); other joints keep their name."""
+    return _SYMBOLS.get(joint, joint)
+
+
+def effort_decimals(unit: str) -> int:
+    """Decimals for tables: 1 for N·mm (the seed's precision and one more), 3 for N·m and N."""
+    return 1 if unit == "N·mm" else 3
+
+
+def effort_scale(analysis: Analysis, joint: int) -> tuple[float, str]:
+    """Factor from SI to the unit shown for a joint's effort, and that unit.
+
+    N for prismatic joints; N·mm for revolute joints of the RRP arm (the seed's unit),
+    N·m for those of other robots.
+    """
+    if analysis.prismatic[joint]:
+        return (1.0, "N")
+    return (1e3, "N·mm") if analysis.is_rrp else (1.0, "N·m")
+
+
+def _mm(values: Iterable[float]) -> str:
+    return "(" + ", ".join(f"{1e3 * v if abs(v) > 1e-12 else 0.0:.4g}" for v in values) + ")"
+
+
+def arm_text(analysis: Analysis) -> str:
+    """The arm in a few words: the RRP arm's dimensions, or a robot's name and tip frame."""
+    arm = analysis.case.arm
+    if isinstance(arm, ArmParams):
+        return (
+            f"RRP arm d1 = {1e3 * arm.d1:.4g} mm, s3 in [{1e3 * arm.a2:.4g}, "
+            f"{1e3 * arm.s3_max:.4g}] mm, m = ({arm.m1:g}, {arm.m2:g}, {arm.m3:g}) kg"
+        )
+    locked = f", {', '.join(arm.locked_joints)} locked" if arm.locked_joints else ""
+    return (
+        f"robot {arm.name}, tip frame {arm.tip_frame}, {len(analysis.joint_names)} joints{locked}"
+    )
+
+
+def case_line(analysis: Analysis) -> str:
+    """The case in one line: arm, loads, path and profile."""
+    case, profile, path = analysis.case, analysis.profile, analysis.path
+    shape = "triangular" if profile.is_triangular else "trapezoidal"
+    return (
+        f"{arm_text(analysis)}; "
+        f"F = ({', '.join(f'{f:g}' for f in case.force_world)}) N, "
+        f"g = ({', '.join(f'{g:g}' for g in case.gravity_world)}) m/s^2; "
+        f"path {1e3 * path.length_m:.4g} mm from {_mm(path.start_m)} to {_mm(path.end_m)} mm; "
+        f"{shape} profile v_max = {1e3 * case.v_max_mps:.4g} mm/s, "
+        f"a_max = {1e3 * case.a_max_mps2:.4g} mm/s^2: t1 = {profile.t1_s:.3f} s, "
+        f"t2 = {profile.t2_s:.3f} s, T = {profile.duration_s:.3f} s; "
+        f"{len(analysis.t_s)} samples at {case.rate_hz:g} Hz"
+    )
+
+
+def peak_values(analysis: Analysis) -> list[tuple[str, list[tuple[float, str, float]]]]:
+    """Per joint: its name and, per part, ``(value, unit, time [s])`` at the peak.
+
+    The value is signed, in the unit shown (:func:`effort_scale`), and exactly 0 when the
+    effort is zero but for rounding (:data:`ROUNDING_SI`).
+    """
+    peaks = {(p.joint, p.part): p for p in analysis.peaks()}
+    rows = []
+    for j, joint in enumerate(analysis.joint_names):
+        scale, unit = effort_scale(analysis, j)
+        cells = []
+        for part in _PART_TITLES:
+            peak = peaks[(joint, part)]
+            value = scale * peak.value if abs(peak.value) > ROUNDING_SI else 0.0
+            cells.append((value, unit, peak.time_s))
+        rows.append((joint, cells))
+    return rows
+
+
+def _units(analysis: Analysis) -> str:
+    return ", ".join(sorted({effort_scale(analysis, j)[1] for j in range(len(analysis.prismatic))}))
+
+
+def peak_table(analysis: Analysis) -> list[str]:
+    """Lines of a table of peak holding efforts (signed value at the largest magnitude)."""
+    width = max(8, *(len(name) + 1 for name in analysis.joint_names))
+    lines = [
+        f"Peak holding efforts (signed, at the largest magnitude; {_units(analysis)}):",
+        f"  {'joint':<{width}}" + "".join(f"{name:>24}" for name in _PART_TITLES.values()),
+    ]
+    for joint, values in peak_values(analysis):
+        cells = [f"{v:>10.4g} {unit:<4} @ {t:5.3f} s" for v, unit, t in values]
+        lines.append(f"  {joint:<{width}}" + "".join(f"{cell:>24}" for cell in cells))
+    return lines
+
+
+def summary(analysis: Analysis, written: Sequence[str]) -> str:
+    """The whole console summary: case line, peak table and the files written."""
+    return "\n".join([case_line(analysis), *peak_table(analysis), "Wrote " + ", ".join(written)])
+
+
+def _cells(analysis: Analysis) -> list[tuple[str, list[str]]]:
+    return [
+        (joint, [f"{v:.4g} {unit} at {t:.3f} s" for v, unit, t in values])
+        for joint, values in peak_values(analysis)
+    ]
+
+
+def markdown(analysis: Analysis) -> str:
+    """The case and the peak efforts as Markdown (what Jupyter shows for an analysis)."""
+    rows = [[f"`{joint}`", *cells] for joint, cells in _cells(analysis)]
+    lines = [
+        f"**Holding efforts along a straight path**: {case_line(analysis)}",
+        "",
+        f"Peak holding efforts (signed, at the largest magnitude; {_units(analysis)}):",
+        "",
+        *table(["joint", *_PART_TITLES.values()], rows),
+    ]
+    lines += [f"- warning: {w}" for w in analysis.warnings]
+    return "\n".join(lines).rstrip() + "\n"
+
+
+def html(analysis: Analysis) -> str:
+    """The case and the peak efforts as an HTML fragment (for Jupyter and other viewers)."""
+    esc = html_text.escape
+    head = "".join(f"<th>{esc(t)}</th>" for t in ("joint", *_PART_TITLES.values()))
+    body = "".join(
+        "<tr>" + f"<td><code>{esc(joint)}</code></td>"
+        f"{''.join(f'<td>{esc(c)}</td>' for c in cells)}</tr>"
+        for joint, cells in _cells(analysis)
+    )
+    warnings = "".join(f"<li>warning: {esc(w)}</li>" for w in analysis.warnings)
+    return (
+        "<div><p><strong>Holding efforts along a straight path</strong>: "
+        f"{esc(case_line(analysis))}</p>"
+        f"<p>Peak holding efforts (signed, at the largest magnitude; "
+        f"{esc(_units(analysis))}):</p>"
+        f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+        + (f"<ul>{warnings}</ul>" if warnings else "")
+        + "</div>"
+    )

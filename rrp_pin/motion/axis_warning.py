@@ -1,0 +1,101 @@
+"""How close a path comes to the theta1 axis, and how fast theta1 must turn there.
+
+On the theta1 axis (x = y = 0) theta1 is undefined; near it, a straight move makes theta1
+swing fast. Along the line ``p(s) = A + s u`` the moment ``c = (A × u)_z`` is the same for
+every point, so ``dtheta1/dt = v(t) c / r(s)^2`` with ``r`` the distance from the axis:
+the rate grows as the square of the inverse distance. A path that comes near the axis is
+valid (the holding efforts are right), but worth a warning.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from rrp_pin.motion.path import StraightPath
+from rrp_pin.motion.profile import TrapezoidalProfile
+from rrp_pin.motion.workspace import closest_tau
+
+__all__ = ["AxisApproach", "axis_approach"]
+
+
+@dataclass(frozen=True)
+class AxisApproach:
+    """The closest approach of a move to the theta1 axis, and the fastest theta1.
+
+    Attributes
+    ----------
+    distance_m
+        Smallest distance [m] of the path from the theta1 axis.
+    closest_time_s
+        When the tip is there [s].
+    peak_rate_radps
+        Largest |dtheta1/dt| [rad/s] along the move.
+    peak_time_s
+        When it occurs [s].
+    """
+
+    distance_m: float
+    closest_time_s: float
+    peak_rate_radps: float
+    peak_time_s: float
+
+    def warning(self, *, near_axis_m: float, velocity_limit_radps: float) -> str | None:
+        """A one-line warning if the move comes near the axis or theta1 turns too fast.
+
+        Parameters
+        ----------
+        near_axis_m
+            Warn when the path passes closer than this [m] to the axis.
+        velocity_limit_radps
+            Warn when theta1 must turn faster than this [rad/s] (the URDF's limit).
+
+        Returns
+        -------
+        str or None
+            The warning, or ``None`` when there is nothing to warn about.
+        """
+        near = self.distance_m < near_axis_m
+        fast = self.peak_rate_radps > velocity_limit_radps
+        if not (near or fast):
+            return None
+        return (
+            f"the path passes {1e3 * self.distance_m:.3g} mm from the theta1 axis "
+            f"(at t = {self.closest_time_s:.4g} s), where theta1 must turn at up to "
+            f"{self.peak_rate_radps:.3g} rad/s (at t = {self.peak_time_s:.4g} s; its limit is "
+            f"{velocity_limit_radps:g} rad/s); the efforts hold, but check that theta1 can "
+            "follow, or move the path away from the z axis"
+        )
+
+
+def axis_approach(
+    path: StraightPath, profile: TrapezoidalProfile, *, grid_points: int = 4001
+) -> AxisApproach:
+    """Measure the move's closest approach to the theta1 axis and its fastest theta1.
+
+    The distance is exact (closed form on the segment). The peak rate is the largest of
+    ``v(t) |c| / r^2`` on a grid of ``grid_points`` times plus the time of closest
+    approach. The path must not meet the axis (:func:`rrp_pin.motion.workspace.check_path`).
+
+    Parameters
+    ----------
+    path
+        The straight path of the tip.
+    profile
+        The motion along it.
+    grid_points
+        Number of evenly spaced times over ``[0, T]`` to look for the peak rate on.
+    """
+    start_xy = path.start_m[:2]
+    move_xy = (path.end_m - path.start_m)[:2]
+    tau = closest_tau(start_xy, move_xy)
+    distance = float(np.linalg.norm(start_xy + tau * move_xy))
+    closest_time = float(profile.time_at(tau * path.length_m))
+    (ax, ay), (ux, uy) = path.start_m[:2], path.direction[:2]
+    moment = float(ax * uy - ay * ux)
+    times = np.union1d(np.linspace(0.0, profile.duration_s, grid_points), [closest_time])
+    points = path.point(profile.position(times))
+    rates = np.abs(profile.velocity(times) * moment) / np.sum(points[:, :2] ** 2, axis=1)
+    peak = int(np.argmax(rates))
+    return AxisApproach(distance, closest_time, float(rates[peak]), float(times[peak]))

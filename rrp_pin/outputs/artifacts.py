@@ -1,0 +1,147 @@
+"""Every file a run of ``scripts/analyze.py`` leaves in its output folder, written in one go.
+
+``reactions.csv``, the URDF (``rrp.urdf``, or ``<robot name>.urdf``), the four plots,
+``scene.html``, ``scene.png`` (when a Chromium is found), ``report.md`` and
+``summary.json``. They are written into a staging folder and moved into place only when all
+are complete (:func:`rrp_pin.outputs.files.staged_output`).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+from rrp_pin.design.envelope import envelope, not_for_robots
+from rrp_pin.errors import RenderError
+from rrp_pin.model.arm import Arm
+from rrp_pin.model.robot import Robot
+from rrp_pin.outputs.envelope_map import ENVELOPE_FILES, envelope_figure, write_envelope_csv
+from rrp_pin.outputs.files import staged_output, write_reactions_csv
+from rrp_pin.outputs.plots import PLOT_FILES, make_figures, save_figures
+from rrp_pin.outputs.report import ReportFiles, report_markdown
+from rrp_pin.outputs.summary import SUMMARY_JSON, summary_json
+from rrp_pin.result import Analysis
+from rrp_pin.stopwatch import Stopwatch
+
+__all__ = ["SCENE_PNG", "Written", "write_artifacts"]
+
+SCENE_PNG = "scene.png"
+"""File name of the still of the 3D scene."""
+
+_ERRATA = Path(__file__).resolve().parents[2] / "docs" / "seed-errata.md"
+
+
+@dataclass(frozen=True)
+class Written:
+    """What a run wrote.
+
+    Attributes
+    ----------
+    files
+        Paths of the files written, in the order they are listed to the user.
+    notes
+        One-line notes about what was left out and why (e.g. no Chromium).
+    """
+
+    files: tuple[Path, ...]
+    notes: tuple[str, ...] = field(default=())
+
+
+def _errata_link(out_dir: Path) -> str:
+    """Relative link from the output folder to the errata page of this checkout, if any."""
+    if _ERRATA.is_file():
+        return Path(os.path.relpath(_ERRATA, out_dir.resolve())).as_posix()
+    return "docs/seed-errata.md"
+
+
+def _without_still(files: ReportFiles, notes: list[str], error: RenderError) -> ReportFiles:
+    """Note that the still failed (for the user and the report) and drop it from the report."""
+    notes.append(f"{error}; going on without {SCENE_PNG}")
+    return replace(files, scene_png=None, scene_note=str(error))
+
+
+def write_artifacts(
+    analysis: Analysis,
+    arm: Arm | Robot | None = None,
+    out_dir: Path | str = "out",
+    *,
+    still: bool = True,
+    with_envelope: bool = False,
+    stopwatch: Stopwatch | None = None,
+) -> Written:
+    """Write every output of ``analysis`` into ``out_dir``, all or nothing.
+
+    Parameters
+    ----------
+    analysis
+        The checked analysis.
+    arm
+        The arm it was made with (its URDF is written, and drawn in the scene);
+        ``analysis.arm`` when omitted.
+    out_dir
+        The output folder; created if missing, its other files kept.
+    still
+        Whether to render ``scene.png`` with headless Chromium.
+    with_envelope
+        Whether to add the workspace envelope (``envelope.png``, ``envelope.csv``); RRP
+        arm only.
+    stopwatch
+        Adds the wall time of the stages (analysis, snapshot, plots, writing) to it.
+
+    Returns
+    -------
+    Written
+        The files and the notes for the user.
+    """
+    from rrp_pin.outputs.browser import start_still
+    from rrp_pin.outputs.scene import scene_html
+
+    clock = stopwatch or Stopwatch()
+    arm = arm or analysis.arm
+    out_dir = Path(out_dir)
+    names = ["reactions.csv", arm.urdf_filename, *PLOT_FILES.values(), "scene.html"]
+    notes = []
+    if with_envelope and not isinstance(arm, Arm):
+        raise not_for_robots(arm.spec.name)
+    with clock.stage("analysis"):
+        analysis.sizing.check()
+    with staged_output(out_dir, optional=[SCENE_PNG]) as staging, contextlib.ExitStack() as jobs:
+        with clock.stage("snapshot"):
+            (staging / "scene.html").write_text(scene_html(analysis, arm), encoding="utf-8")
+            files = ReportFiles(errata=_errata_link(out_dir))
+            still_job = None
+            if still:
+                try:  # Chromium renders on the other core while the plots are drawn
+                    still_job = jobs.enter_context(
+                        start_still(staging / "scene.html", staging / SCENE_PNG, time_s=0.0)
+                    )
+                except RenderError as error:
+                    files = _without_still(files, notes, error)
+            else:
+                files = replace(files, scene_png=None, scene_note="not asked for")
+        with clock.stage("plots"):
+            save_figures(make_figures(analysis), staging)
+            if with_envelope and isinstance(arm, Arm):
+                env = envelope(arm, analysis.case.force_world, analysis.case.gravity_world)
+                envelope_figure(env, analysis).savefig(
+                    staging / ENVELOPE_FILES[0], format="png", metadata={"Software": None}
+                )
+                write_envelope_csv(env, staging / ENVELOPE_FILES[1])
+                names += ENVELOPE_FILES
+        with clock.stage("snapshot"):
+            if still_job is not None:
+                try:
+                    still_job.wait()
+                    names.append(SCENE_PNG)
+                except RenderError as error:
+                    files = _without_still(files, notes, error)
+        with clock.stage("writing"):
+            write_reactions_csv(analysis, staging / "reactions.csv")
+            (staging / arm.urdf_filename).write_text(arm.urdf, encoding="utf-8")
+            (staging / "report.md").write_text(report_markdown(analysis, files), encoding="utf-8")
+            names += ["report.md", SUMMARY_JSON]
+            summary = summary_json(analysis, names)
+            (staging / SUMMARY_JSON).write_text(summary, encoding="utf-8")
+    return Written(tuple(out_dir / name for name in names), tuple(notes))

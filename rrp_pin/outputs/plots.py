@@ -1,0 +1,202 @@
+"""The report's figures as matplotlib figures (Agg, no screen), in the report's units.
+
+Figures 2.2-2.4 of the seed (efforts under the tip force), 2.5 (under gravity), the totals,
+and 3.2 (the motion profile). Efforts are in N·mm for the RRP arm's revolute joints (N·m
+for other robots) and N for prismatic ones, lengths in mm, times in s. Every plotted
+series carries a ``gid`` (e.g. ``"force/theta2"``, ``"profile/velocity"``) so that tests
+can find it and compare its data with the table.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from rrp_pin.describe import ROUNDING_SI, effort_scale, effort_symbol
+from rrp_pin.outputs.seed_table import SEED_COLUMNS, is_seed_case, load_appendix
+from rrp_pin.result import Analysis
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+__all__ = ["PLOT_FILES", "make_figures", "save_figures"]
+
+PLOT_FILES = {
+    "force": "force_efforts.png",
+    "gravity": "gravity_efforts.png",
+    "total": "total_efforts.png",
+    "profile": "motion_profile.png",
+}
+"""File name of each figure in the output folder."""
+
+_CONVENTION = "holding efforts: what each actuator applies to keep the arm at rest"
+_DENSE_POINTS = 400
+_MAX_MARKED_SAMPLES = 60  # more samples than this are drawn as a plain line
+
+
+def _new_figure(rows: int) -> tuple[Figure, list[Axes]]:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    height = 2.3 * rows + 1.0
+    figure = Figure(figsize=(8.0, height), dpi=110)
+    FigureCanvasAgg(figure)
+    # Fixed margins [in] instead of a layout engine: half the drawing time, same look.
+    figure.subplots_adjust(
+        left=0.95 / 8.0, right=1 - 0.2 / 8.0, bottom=0.55 / height, top=1 - 0.62 / height
+    )
+    axes = figure.subplots(rows, 1, sharex=True, squeeze=False, gridspec_kw={"hspace": 0.08})[:, 0]
+    return figure, list(axes)
+
+
+def _mark_switch_times(axes: list[Axes], analysis: Analysis) -> None:
+    profile = analysis.profile
+    marks = [(profile.t1_s, "t1")]
+    if not profile.is_triangular:
+        marks.append((profile.t2_s, "t2"))
+    for ax in axes:
+        for t, _ in marks:
+            ax.axvline(t, color="0.45", linestyle="--", linewidth=0.9)
+        ax.grid(True, color="0.9")
+    top = axes[0]
+    for t, name in marks:
+        left = t > 0.75 * profile.duration_s  # keep a label near the end inside the axes
+        top.annotate(
+            f"{name} = {t:.3f} s",
+            xy=(t, 1.0),
+            xycoords=("data", "axes fraction"),
+            xytext=(-3 if left else 3, -12),
+            textcoords="offset points",
+            horizontalalignment="right" if left else "left",
+            fontsize=8,
+            color="0.3",
+        )
+    axes[-1].set_xlabel("time t (s)")
+    axes[-1].set_xlim(0.0, profile.duration_s)
+
+
+def _effort_figure(analysis: Analysis, part: str, joints: list[int], title: str) -> Figure:
+    series = getattr(analysis, part)
+    figure, axes = _new_figure(len(joints))
+    for ax, j in zip(axes, joints, strict=True):
+        name = analysis.joint_names[j]
+        scale, unit = effort_scale(analysis, j)
+        marker = "o" if len(analysis.t_s) <= _MAX_MARKED_SAMPLES else None
+        line = ax.plot(
+            analysis.t_s, scale * series[:, j], marker=marker, markersize=3, label="rrp-pin"
+        )[0]
+        line.set_gid(f"{part}/{name}")
+        ax.set_ylabel(f"{effort_symbol(name)} ({unit})")
+        if np.max(np.abs(series[:, j])) < ROUNDING_SI:  # zero but for rounding: show it flat
+            ax.set_ylim(-1.0, 1.0)
+    if part in ("gravity", "force") and is_seed_case(analysis):
+        _overlay_seed(analysis, part, dict(zip(joints, axes, strict=True)))
+    _mark_switch_times(axes, analysis)
+    figure.suptitle(title, fontsize=10)
+    return figure
+
+
+def _overlay_seed(analysis: Analysis, part: str, axes: dict[int, Axes]) -> None:
+    """The report's printed values, in the holding sign, on the seed case's figures."""
+    times, table = load_appendix()
+    for column in SEED_COLUMNS:
+        if column.part != part or column.joint not in axes:
+            continue
+        ax = axes[column.joint]
+        holding = column.sign * table[column.name]  # the gravity columns carry the other sign
+        label = "report, appendix A.1" + (" (sign flipped: E1)" if column.sign < 0 else "")
+        marks = ax.plot(times, holding, "x", color="tab:red", markersize=5, label=label)[0]
+        marks.set_gid(f"seed/{part}/{analysis.joint_names[column.joint]}")
+        ax.legend(fontsize=8, loc="best")
+
+
+def _vector_text(values: tuple[float, float, float], unit: str) -> str:
+    return "(" + ", ".join(f"{v:g}" for v in values) + f") {unit}"
+
+
+def _profile_figure(analysis: Analysis) -> Figure:
+    profile = analysis.profile
+    dense = np.linspace(0.0, profile.duration_s, _DENSE_POINTS)
+    dense = np.unique(np.concatenate([dense, [profile.t1_s, profile.t2_s]]))
+    figure, axes = _new_figure(3)
+    rows = (
+        ("acceleration", profile.acceleration, "a (mm/s²)"),
+        ("velocity", profile.velocity, "v (mm/s)"),
+        ("displacement", profile.position, "s (mm)"),
+    )
+    for ax, (name, function, label) in zip(axes, rows, strict=True):
+        curve = ax.plot(dense, 1e3 * function(dense), linewidth=1.4)[0]
+        curve.set_gid(f"profile/{name}")
+        size = 3 if len(analysis.t_s) <= _MAX_MARKED_SAMPLES else 1
+        dots = ax.plot(analysis.t_s, 1e3 * function(analysis.t_s), "o", markersize=size)[0]
+        dots.set_gid(f"profile/{name}/samples")
+        ax.set_ylabel(label)
+    _mark_switch_times(axes, analysis)
+    shape = "triangular" if profile.is_triangular else "trapezoidal"
+    figure.suptitle(
+        f"Time-optimal {shape} profile along the path: {1e3 * profile.length_m:.4g} mm\n"
+        f"v_max = {1e3 * profile.v_max_mps:.4g} mm/s, a_max = {1e3 * profile.a_max_mps2:.4g} "
+        f"mm/s², T = {profile.duration_s:.3f} s",
+        fontsize=10,
+    )
+    return figure
+
+
+def make_figures(analysis: Analysis, *, zero_tol: float = 1e-12) -> dict[str, Figure]:
+    """Build the four figures of an analysis.
+
+    Parameters
+    ----------
+    analysis
+        The analysed case.
+    zero_tol
+        A joint whose gravity effort never exceeds this [N·m or N] is left out of the
+        gravity figure (the report leaves out τ1, which gravity along the θ1 axis never
+        loads); the figure's title says so.
+
+    Returns
+    -------
+    dict
+        ``"force"``, ``"gravity"``, ``"total"`` and ``"profile"`` figures.
+    """
+    case = analysis.case
+    everyone = list(range(len(analysis.joint_names)))
+    loaded = [j for j in everyone if np.max(np.abs(analysis.gravity[:, j])) > zero_tol]
+    idle = [effort_symbol(analysis.joint_names[j]) for j in everyone if j not in loaded]
+    gravity_title = f"Under gravity g = {_vector_text(case.gravity_world, 'm/s²')} only"
+    if idle:
+        gravity_title += f" ({', '.join(idle)} = 0 throughout)"
+    return {
+        "force": _effort_figure(
+            analysis,
+            "force",
+            everyone,
+            f"Under the tip force F = {_vector_text(case.force_world, 'N')} only\n"
+            f"{_CONVENTION} (−Jᵀ F)",
+        ),
+        "gravity": _effort_figure(
+            analysis, "gravity", loaded or everyone, f"{gravity_title}\n{_CONVENTION} (dV/dq)"
+        ),
+        "total": _effort_figure(
+            analysis,
+            "total",
+            everyone,
+            f"Under gravity and the tip force together\n{_CONVENTION} (dV/dq − Jᵀ F)",
+        ),
+        "profile": _profile_figure(analysis),
+    }
+
+
+def save_figures(figures: dict[str, Figure], folder: Path) -> dict[str, Path]:
+    """Save each figure as PNG under its :data:`PLOT_FILES` name; return the paths."""
+    out = {}
+    for key, figure in figures.items():
+        path = Path(folder) / PLOT_FILES[key]
+        figure.savefig(
+            path, format="png", metadata={"Software": None}, pil_kwargs={"compress_level": 1}
+        )
+        out[key] = path
+    return out

@@ -1,0 +1,195 @@
+"""``report.md``: the analysis as a report a student can hand in, in the seed's units.
+
+Sections: the case, the sign convention, the peak efforts, the figures, the 3D still, the
+table in the layout of the seed's appendix A.1 (plus the poses and totals), and for the
+seed case the comparison with the report, cell by cell, pointing to ``docs/seed-errata.md``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from rrp_pin._markdown import fixed, table, vec
+from rrp_pin.describe import effort_decimals, effort_scale, effort_symbol
+from rrp_pin.model.params import ArmParams
+from rrp_pin.outputs.plots import PLOT_FILES
+from rrp_pin.outputs.report_tables import data_section, seed_section, sizing_section
+from rrp_pin.outputs.seed_table import is_seed_case
+from rrp_pin.result import Analysis
+
+__all__ = ["ReportFiles", "report_markdown"]
+
+_FIGURES = (
+    ("force", "Holding efforts under the tip force only (the report's figs. 2.2-2.4)."),
+    ("gravity", "Holding efforts under gravity only (fig. 2.5)."),
+    ("total", "Holding efforts under gravity and the tip force together."),
+    ("profile", "The motion profile: acceleration, velocity and displacement (fig. 3.2)."),
+)
+
+
+@dataclass(frozen=True)
+class ReportFiles:
+    """What the report links to, as paths relative to the report's folder.
+
+    Attributes
+    ----------
+    scene_html
+        The meshcat snapshot.
+    scene_png
+        The still of the scene, or ``None`` when it could not be rendered.
+    scene_note
+        Why there is no still (one line), when there is none.
+    errata
+        Link to ``docs/seed-errata.md``.
+    """
+
+    scene_html: str = "scene.html"
+    scene_png: str | None = "scene.png"
+    scene_note: str = ""
+    errata: str = "docs/seed-errata.md"
+
+
+def _case_section(analysis: Analysis) -> list[str]:
+    case, profile, path = analysis.case, analysis.profile, analysis.path
+    arm = case.arm
+    if isinstance(arm, ArmParams):
+        rows = [
+            ("d1, height of R2 above the base", f"{1e3 * arm.d1:.6g}", "mm"),
+            ("s3 stroke [a2, s3_max]", f"[{1e3 * arm.a2:.6g}, {1e3 * arm.s3_max:.6g}]", "mm"),
+            ("a2, length of link 2", f"{1e3 * arm.a2:.6g}", "mm"),
+            ("m1, m2, m3", f"{arm.m1:g}, {arm.m2:g}, {arm.m3:g}", "kg"),
+        ]
+        title = "Spherical RRP arm"
+    else:
+        rows = [
+            ("robot", arm.name, ""),
+            ("tip frame", arm.tip_frame, ""),
+            ("joints", ", ".join(analysis.joint_names), ""),
+            ("locked joints", ", ".join(arm.locked_joints) or "none", ""),
+        ]
+        title = f"Robot {arm.name}, joints solved by damped least squares sample by sample"
+    rows += [
+        ("tip force F (world axes, on the arm)", vec(case.force_world), "N"),
+        ("gravity g", vec(case.gravity_world), "m/s²"),
+        ("path start P0", vec(path.start_m, 1e3), "mm"),
+        ("path end P1", vec(path.end_m, 1e3), "mm"),
+        ("path length", f"{1e3 * path.length_m:.6g}", "mm"),
+        ("v_max, a_max", f"{1e3 * case.v_max_mps:.6g}, {1e3 * case.a_max_mps2:.6g}", "mm/s, mm/s²"),
+        (
+            "t1, t2, T",
+            f"{profile.t1_s:.6g}, {profile.t2_s:.6g}, {profile.duration_s:.6g}",
+            "s",
+        ),
+        ("samples", f"{len(analysis.t_s)} at {case.rate_hz:g} Hz, plus t1, t2, T", ""),
+    ]
+    shape = "triangular" if profile.is_triangular else "trapezoidal"
+    return [
+        "## Case",
+        "",
+        f"{title}; a time-optimal {shape} profile along a straight path.",
+        "",
+        *table(["quantity", "value", "unit"], rows),
+    ]
+
+
+def _warnings_section(analysis: Analysis) -> list[str]:
+    if not analysis.warnings:
+        return []
+    return ["## Warnings", "", *(f"- {w}" for w in analysis.warnings), ""]
+
+
+def _convention_section(analysis: Analysis) -> list[str]:
+    lines = [
+        "## Sign convention",
+        "",
+        "Every effort is what the actuator applies to **hold** the arm at rest: the gravity",
+        "part is g(q) = dV/dq (Pinocchio's `computeGeneralizedGravity`), the tip-force part is",
+        "−J(q)ᵀ F with J the tip's linear Jacobian in `LOCAL_WORLD_ALIGNED`, the total is their",
+        f"sum. {_revolute_unit(analysis)} for revolute joints, N for prismatic ones.",
+        "",
+    ]
+    if is_seed_case(analysis):
+        lines += [
+            "The report's gravitational columns use the opposite sign (erratum E1); its",
+            "external-force columns use this one.",
+            "",
+        ]
+    return lines
+
+
+def _peaks_section(analysis: Analysis) -> list[str]:
+    peaks = {(p.joint, p.part): p for p in analysis.peaks()}
+    rows = []
+    for j, joint in enumerate(analysis.joint_names):
+        scale, unit = effort_scale(analysis, j)
+        cells = [f"{effort_symbol(joint)} ({unit})"]
+        for part in ("gravity", "force", "total"):
+            peak = peaks[(joint, part)]
+            value = fixed(scale * peak.value, effort_decimals(unit))
+            cells.append(f"{value} at {peak.time_s:.3f} s")
+        rows.append(cells)
+    return [
+        "## Peak holding efforts",
+        "",
+        "The signed value where the magnitude is largest, and when.",
+        "",
+        *table(["effort", "gravity", "tip force", "total"], rows),
+    ]
+
+
+def _figures_section(files: ReportFiles) -> list[str]:
+    lines = ["## Figures", ""]
+    for key, caption in _FIGURES:
+        lines += [f"![{caption}]({PLOT_FILES[key]})", "", f"*{caption}*", ""]
+    lines += ["## 3D scene", ""]
+    if files.scene_png is not None:
+        lines += [f"![The arm at the start of the path]({files.scene_png})", ""]
+    else:
+        lines += [f"No still of the scene: {files.scene_note}", ""]
+    lines += [
+        f"The arm at the start of the path. Open [{files.scene_html}]({files.scene_html}) in a",
+        "browser (offline) to turn the view and play the move. Grey spheres: centres of mass",
+        "(volume proportional to mass); purple: the path; red arrow: the tip force (its",
+        "direction; not to scale); thin lines: the world frame (x red, y green, z blue).",
+        "",
+    ]
+    return lines
+
+
+def _revolute_unit(analysis: Analysis) -> str:
+    return "N·mm (the seed report's unit)" if analysis.is_rrp else "N·m"
+
+
+def _arm_name(analysis: Analysis) -> str:
+    arm = analysis.case.arm
+    return "RRP arm" if isinstance(arm, ArmParams) else f"robot {arm.name}"
+
+
+def report_markdown(analysis: Analysis, files: ReportFiles | None = None) -> str:
+    """The whole ``report.md`` text for ``analysis``.
+
+    Parameters
+    ----------
+    analysis
+        The analysed case.
+    files
+        Where the linked files are, relative to the report; the defaults of
+        :class:`ReportFiles` when omitted.
+    """
+    files = files or ReportFiles()
+    lines = [
+        f"# Quasi-static holding efforts of the {_arm_name(analysis)} along a straight path",
+        "",
+        f"Made by rrp-pin from the URDF `{analysis.arm.urdf_filename}` in Pinocchio; the samples",
+        f"in SI units are in `reactions.csv`. Units here: mm, {_revolute_unit(analysis)}, N, s.",
+        "",
+        *_case_section(analysis),
+        *_warnings_section(analysis),
+        *_convention_section(analysis),
+        *_peaks_section(analysis),
+        *_figures_section(files),
+        *sizing_section(analysis),
+        *data_section(analysis),
+        *seed_section(analysis, files.errata),
+    ]
+    return "\n".join(lines).rstrip() + "\n"

@@ -1,0 +1,154 @@
+"""Other robots: UR5 and Panda from example-robot-data, and tiny inline URDFs for the errors."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from independent import ONE_LINK
+
+import rrp_pin
+from rrp_pin.model.robot import RobotSpec, load_robot
+from rrp_pin.model.robot_source import resolve_example_robot
+
+UR5 = RobotSpec(
+    example_robot_data="ur5", tip_frame="tool0", q_start=(0.0, -1.2, 1.5, -1.9, -1.57, 0.0)
+)
+PANDA = RobotSpec(
+    example_robot_data="panda",
+    tip_frame="panda_hand_tcp",
+    q_start=(0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02),
+    locked_joints=("panda_finger_joint1", "panda_finger_joint2"),
+)
+
+
+def _direct(spec: RobotSpec) -> tuple[pin.Model, int]:
+    """The same robot built straight from Pinocchio, without rrp_pin."""
+    path, _ = resolve_example_robot(spec.example_robot_data)
+    model = pin.buildModelFromUrdf(str(path))
+    if spec.locked_joints:
+        ids = [model.getJointId(n) for n in spec.locked_joints]
+        model = pin.buildReducedModel(model, ids, np.array(spec.q_start))
+    return model, model.getFrameId(spec.tip_frame)
+
+
+@pytest.fixture(scope="module", params=[UR5, PANDA], ids=["ur5", "panda"])
+def robot_case(request) -> tuple[rrp_pin.Analysis, pin.Model, int]:
+    spec = request.param
+    robot = load_robot(spec)
+    start = robot.fk(robot.q_start)
+    case = rrp_pin.Case(
+        arm=spec,
+        force_world=(5.0, -10.0, -30.0),
+        gravity_world=(0.0, 0.0, -9.81),
+        end_m=tuple(np.add(start, [-0.12, 0.15, 0.08])),
+        v_max_mps=0.2,
+        a_max_mps2=0.5,
+    )
+    return rrp_pin.analyze(case, robot), *_direct(spec)
+
+
+def test_efforts_equal_pinocchio_used_directly(robot_case):
+    analysis, model, tip = robot_case
+    data = model.createData()
+    model.gravity = pin.Motion(np.array([0.0, 0.0, -9.81]), np.zeros(3))
+    for q, gravity, force in zip(analysis.q, analysis.gravity, analysis.force, strict=True):
+        np.testing.assert_allclose(
+            gravity, pin.computeGeneralizedGravity(model, data, q), atol=1e-12
+        )
+        jac = pin.computeFrameJacobian(model, data, q, tip, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        np.testing.assert_allclose(force, -jac[:3].T @ [5.0, -10.0, -30.0], atol=1e-12)
+    assert analysis.joint_names == tuple(model.names[1:])
+
+
+def test_the_tip_stays_on_the_line_within_a_micrometre(robot_case):
+    analysis, model, tip = robot_case
+    data = model.createData()
+    for q, target in zip(analysis.q, analysis.p_m, strict=True):
+        pin.framesForwardKinematics(model, data, q)
+        assert np.linalg.norm(data.oMf[tip].translation - target) < 1e-6
+        assert np.all(q >= model.lowerPositionLimit)
+        assert np.all(q <= model.upperPositionLimit)
+    start, end = analysis.path.start_m, analysis.path.end_m
+    off_line = np.cross(analysis.p_m - start, end - start) / np.linalg.norm(end - start)
+    assert np.max(np.linalg.norm(off_line, axis=1)) < 1e-12
+    analysis.check()
+
+
+def test_locked_joints_leave_the_model_and_keep_their_value():
+    robot = load_robot(PANDA)
+    assert robot.joint_names == tuple(f"panda_joint{k}" for k in range(1, 8))
+    assert robot.full_model.nq == 9
+    assert robot.q_start.tolist() == list(PANDA.q_start[:7])
+
+
+def test_prismatic_joints_are_told_apart(tmp_path):
+    urdf = tmp_path / "slide.urdf"
+    urdf.write_text(ONE_LINK.format(effort=10).replace('type="revolute"', 'type="prismatic"'))
+    robot = load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip"))
+    assert robot.prismatic == (True,)
+
+
+@pytest.mark.parametrize(
+    ("spec", "error", "message"),
+    [
+        (
+            RobotSpec(example_robot_data="ur6"),
+            rrp_pin.InvalidValueError,
+            r"^\[robot\] example_robot_data = 'ur6': expected one of the \d+ robots of "
+            r"example-robot-data \(did you mean 'ur5', ",
+        ),
+        (
+            RobotSpec(example_robot_data="ur5", tip_frame="hand"),
+            rrp_pin.InvalidValueError,
+            r"^\[robot\] tip_frame = 'hand': expected a link: base, base_link, ",
+        ),
+        (
+            RobotSpec(example_robot_data="ur5", q_start=(0.0, 1.0)),
+            rrp_pin.InvalidValueError,
+            r"^\[robot\] q_start = \[0.0, 1.0\]: expected 6 values, one per joint \(shoulder_pan",
+        ),
+        (
+            RobotSpec(example_robot_data="ur5", locked_joints=("wrist",)),
+            rrp_pin.InvalidValueError,
+            r"^\[robot\] locked_joints = 'wrist': expected a joint of shoulder_pan_joint, ",
+        ),
+        (
+            RobotSpec(urdf="/no/such/robot.urdf"),
+            rrp_pin.ModelBuildError,
+            r"^cannot build a model from /no/such/robot.urdf: \[Errno 2\] No such file",
+        ),
+    ],
+)
+def test_bad_robots_say_what_is_wrong(spec, error, message):
+    with pytest.raises(error, match=message):
+        load_robot(spec)
+
+
+def test_continuous_joints_are_refused(tmp_path):
+    urdf = tmp_path / "wheel.urdf"
+    urdf.write_text(ONE_LINK.format(effort=10).replace('type="revolute"', 'type="continuous"'))
+    with pytest.raises(rrp_pin.ModelBuildError, match=r"joint j is not revolute or prismatic$"):
+        load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip"))
+
+
+def test_spec_needs_exactly_one_source():
+    with pytest.raises(rrp_pin.InvalidValueError, match=r"expected exactly one of the two keys"):
+        RobotSpec()
+    with pytest.raises(rrp_pin.InvalidValueError, match=r"expected exactly one of the two keys"):
+        RobotSpec(urdf="a.urdf", example_robot_data="ur5")
+
+
+def test_an_unreachable_point_names_the_sample_and_the_residual(tmp_path):
+    urdf = tmp_path / "one.urdf"
+    urdf.write_text(ONE_LINK.format(effort=10))
+    spec = RobotSpec(urdf=str(urdf), tip_frame="tip", q_start=(0.0,))
+    case = rrp_pin.Case(arm=spec, end_m=(0.5, 0.0, 0.3), v_max_mps=0.1, a_max_mps2=0.5)
+    with pytest.raises(
+        rrp_pin.TrackingError,
+        match=r"^the tip cannot reach the path at sample 1 \(t = 0.1 s, point \(500, 0, 2.5\) "
+        r"mm\): the closest pose found is 0.00625 mm away; the point is out of reach or past",
+    ) as info:
+        rrp_pin.analyze(case)
+    # The arm is 0.5 m long: at best it points at the target and misses it by the rest.
+    assert info.value.residual_m == pytest.approx(np.hypot(0.5, 0.0025) - 0.5, rel=1e-6)

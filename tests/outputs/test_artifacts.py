@@ -1,0 +1,39 @@
+"""The whole output folder in one go: the files, their order, the links between them."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from independent import OUTPUT_FILES
+
+import rrp_pin
+from rrp_pin.outputs.artifacts import write_artifacts
+
+ERRATA = Path(__file__).resolve().parents[2] / "docs" / "seed-errata.md"
+
+
+def test_files_are_listed_in_order_and_the_report_links_the_errata(tmp_path, seed_arm):
+    analysis = rrp_pin.analyze(rrp_pin.Case(), seed_arm)
+    out = tmp_path / "deep" / "out"
+    written = write_artifacts(analysis, seed_arm, out, still=False)
+    assert [p.name for p in written.files] == [n for n in OUTPUT_FILES if n != "scene.png"]
+    assert written.notes == ()
+    assert all(p.is_file() for p in written.files)
+    report = (out / "report.md").read_text()
+    (link,) = re.findall(r"\[docs/seed-errata.md\]\(([^)]+)\)", report)
+    assert (out / link).resolve() == ERRATA
+    assert (out / "rrp.urdf").read_text() == seed_arm.urdf
+
+
+def test_a_run_without_a_still_removes_an_old_one(tmp_path, seed_arm, monkeypatch):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "scene.png").write_bytes(b"a still of an earlier case")
+    monkeypatch.setenv("RRP_PIN_CHROMIUM", str(tmp_path / "none"))
+    written = write_artifacts(rrp_pin.analyze(rrp_pin.Case(), seed_arm), seed_arm, out)
+    assert written.notes == (
+        "cannot render the scene still: no Chromium found; install Debian's chromium or set "
+        "RRP_PIN_CHROMIUM; going on without scene.png",
+    )
+    assert not (out / "scene.png").exists()

@@ -1,0 +1,110 @@
+"""scene.html in a real browser: headless Chromium renders the arm, and the move is animated."""
+
+from __future__ import annotations
+
+import colorsys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from independent import visual_colours
+from PIL import Image
+
+import rrp_pin
+from rrp_pin.errors import RenderError
+from rrp_pin.outputs.browser import CHROMIUM_ENV, find_chromium, render_still, start_still
+from rrp_pin.outputs.scene import scene_html
+
+SIZE = (800, 600)
+
+
+def _link_colours(urdf: str) -> dict[str, tuple[float, float, float]]:
+    """RGB of each moving link's material, read from the URDF."""
+    return {k: v[:3] for k, v in visual_colours(urdf).items() if k.startswith("link")}
+
+
+def _pixels_of_hue(image: Image.Image, rgb: tuple[float, float, float]) -> int:
+    """Pixels of the material's hue (within 10 degrees), saturated and lit: shaded copies of it."""
+    hsv = np.asarray(image.convert("HSV"), dtype=float) / 255.0
+    hue = colorsys.rgb_to_hsv(*rgb)[0]
+    distance = np.abs((hsv[..., 0] - hue + 0.5) % 1.0 - 0.5)
+    return int(np.sum((distance < 10 / 360) & (hsv[..., 1] > 0.35) & (hsv[..., 2] > 0.2)))
+
+
+@pytest.fixture(scope="module")
+def stills(tmp_path_factory, chromium) -> tuple[str, dict[str, Image.Image]]:
+    arm = rrp_pin.build_arm()
+    analysis = rrp_pin.analyze(rrp_pin.Case(arm=arm.params), arm)
+    folder = tmp_path_factory.mktemp("browser")
+    page = folder / "scene.html"
+    page.write_text(scene_html(analysis, arm), encoding="utf-8")
+    images = {}
+    for name, time_s in (("first", 0.0), ("again", 0.0), ("last", analysis.t_s[-1])):
+        png = folder / f"{name}.png"
+        render_still(page, png, time_s=time_s, size_px=SIZE, chromium=chromium)
+        images[name] = Image.open(png).convert("RGB")
+    return arm.urdf, images
+
+
+def test_the_arm_is_in_the_picture_in_its_colours(stills):
+    urdf, images = stills
+    colours = _link_colours(urdf)
+    assert sorted(colours) == ["link1", "link2", "link3"]
+    for image in images.values():
+        assert image.size == SIZE
+        for link, rgb in colours.items():
+            assert _pixels_of_hue(image, rgb) > 1000, link
+
+
+def test_first_and_last_animation_frames_differ_and_a_frame_repeats(stills):
+    _, images = stills
+    first, again, last = (np.asarray(images[k], dtype=int) for k in ("first", "again", "last"))
+    changed = np.abs(first - last).sum(axis=-1) > 30
+    assert changed.mean() > 0.01
+    assert (np.abs(first - again).sum(axis=-1) > 30).mean() < 0.001
+
+
+def test_a_page_without_the_arm_has_none_of_its_colours(tmp_path, chromium):
+    page = tmp_path / "blank.html"
+    page.write_text(
+        "<html><body style='background:#fff'><script>var viewer = {animator: {duration: 1,"
+        " pause() {}, seek() {}}, gui: {domElement: {style: {}}}};</script></body></html>",
+        encoding="utf-8",
+    )
+    render_still(page, tmp_path / "blank.png", chromium=chromium, size_px=SIZE, budget_ms=200)
+    blank = Image.open(tmp_path / "blank.png").convert("RGB")
+    for rgb in _link_colours(rrp_pin.build_arm().urdf).values():
+        assert _pixels_of_hue(blank, rgb) == 0
+
+
+def test_find_chromium_honours_the_environment(monkeypatch, tmp_path):
+    monkeypatch.setenv(CHROMIUM_ENV, str(tmp_path / "no-such-browser"))
+    assert find_chromium() is None
+    with pytest.raises(RenderError, match=r"^cannot render the scene still: no Chromium found"):
+        render_still(tmp_path / "scene.html", tmp_path / "scene.png")
+    fake = tmp_path / "fake-chromium"
+    fake.write_text("#!/bin/sh\necho 'it broke' >&2\nexit 3\n")
+    fake.chmod(0o755)
+    monkeypatch.setenv(CHROMIUM_ENV, str(fake))
+    assert find_chromium() == fake
+    (tmp_path / "scene.html").write_text("<html><body></body></html>")
+    with pytest.raises(RenderError, match=r"fake-chromium exited 3 without a picture: it broke$"):
+        render_still(tmp_path / "scene.html", tmp_path / "scene.png")
+    assert not (tmp_path / "scene.png").exists()
+
+
+def test_a_file_that_is_not_a_page_is_refused(tmp_path):
+    text = tmp_path / "notes.txt"
+    text.write_text("no html here")
+    with pytest.raises(RenderError, match=r"notes.txt is not an HTML page with a body$"):
+        render_still(text, tmp_path / "x.png", chromium=Path("/bin/true"))
+
+
+def test_a_still_job_can_be_closed_before_it_finishes(tmp_path, chromium):
+    page = tmp_path / "page.html"
+    page.write_text("<html><body><script>var viewer;</script></body></html>")
+    job = start_still(page, tmp_path / "never.png", chromium=chromium)
+    job.close()
+    assert not (tmp_path / "never.png").exists()
+    with pytest.raises(RenderError, match="already collected or cancelled"):
+        job.wait()

@@ -1,0 +1,170 @@
+"""The figures plot the table: every series against reactions.csv, in the report's units."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import rrp_pin
+from rrp_pin.outputs.files import write_reactions_csv
+from rrp_pin.outputs.plots import PLOT_FILES, make_figures, save_figures
+from rrp_pin.outputs.seed_table import load_appendix
+
+UNITS = {
+    "theta1": (1e3, "Nm", "τ1 (N·mm)"),
+    "theta2": (1e3, "Nm", "τ2 (N·mm)"),
+    "s3": (1.0, "N", "f3 (N)"),
+}
+
+
+def _table(analysis: rrp_pin.Analysis, folder: Path) -> dict[str, np.ndarray]:
+    path = folder / "reactions.csv"
+    write_reactions_csv(analysis, path)
+    with path.open() as stream:
+        rows = list(csv.DictReader(stream))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0] if k != "limiting_joint"}
+
+
+def _lines(figure) -> dict[str, tuple[np.ndarray, np.ndarray, object]]:
+    return {
+        line.get_gid(): (np.asarray(line.get_xdata()), np.asarray(line.get_ydata()), ax)
+        for ax in figure.axes
+        for line in ax.get_lines()
+        if line.get_gid()
+    }
+
+
+@pytest.fixture(scope="module")
+def seed_analysis() -> rrp_pin.Analysis:
+    return rrp_pin.analyze()
+
+
+@pytest.fixture(scope="module")
+def sideways_triangle() -> rrp_pin.Analysis:
+    """Sideways gravity (so tau1 is loaded) and a move too short to reach v_max."""
+    case = rrp_pin.Case(gravity_world=(2.0, 1.0, -9.81), end_m=(0.12, -0.004, 0.123), rate_hz=25.0)
+    return rrp_pin.analyze(case)
+
+
+@pytest.mark.parametrize("name", ["seed_analysis", "sideways_triangle"])
+def test_every_effort_series_is_the_table_column_in_report_units(name, request, tmp_path):
+    analysis = request.getfixturevalue(name)
+    table = _table(analysis, tmp_path)
+    figures = make_figures(analysis)
+    for part in ("force", "gravity", "total"):
+        lines = _lines(figures[part])
+        for joint, (scale, unit, label) in UNITS.items():
+            key = f"{part}/{joint}"
+            if key not in lines:
+                assert part == "gravity"
+                assert np.all(table[f"gravity_{joint}_{unit}"] == 0.0)
+                continue
+            x, y, ax = lines[key]
+            np.testing.assert_array_equal(x, table["t_s"])
+            np.testing.assert_allclose(y, scale * table[f"{part}_{joint}_{unit}"], rtol=1e-15)
+            assert ax.get_ylabel() == label
+            assert ax.get_xlabel() in ("", "time t (s)")
+
+
+def test_gravity_figure_leaves_out_tau1_only_when_gravity_never_loads_it(
+    seed_analysis, sideways_triangle
+):
+    seed = make_figures(seed_analysis)["gravity"]
+    assert sorted(k for k in _lines(seed) if k.startswith("gravity/")) == [
+        "gravity/s3",
+        "gravity/theta2",
+    ]
+    assert "(τ1 = 0 throughout)" in seed.get_suptitle()
+    sideways = make_figures(sideways_triangle)["gravity"]
+    assert sorted(_lines(sideways)) == ["gravity/s3", "gravity/theta1", "gravity/theta2"]
+    assert "throughout" not in sideways.get_suptitle()
+
+
+def test_titles_state_the_sign_convention(seed_analysis):
+    figures = make_figures(seed_analysis)
+    assert "F = (15, -20, 15) N" in figures["force"].get_suptitle()
+    assert "g = (0, 0, -9.81) m/s²" in figures["gravity"].get_suptitle()
+    for part, term in (("force", "(−Jᵀ F)"), ("gravity", "(dV/dq)"), ("total", "(dV/dq − Jᵀ F)")):
+        title = figures[part].get_suptitle()
+        assert "holding efforts: what each actuator applies to keep the arm at rest" in title
+        assert title.endswith(term)
+
+
+def test_profile_series_are_the_table_and_the_limits(seed_analysis, tmp_path):
+    table = _table(seed_analysis, tmp_path)
+    lines = _lines(make_figures(seed_analysis)["profile"])
+    for name, column in (
+        ("acceleration", "accel_mps2"),
+        ("velocity", "speed_mps"),
+        ("displacement", "path_s_m"),
+    ):
+        x, y, _ = lines[f"profile/{name}/samples"]
+        np.testing.assert_array_equal(x, table["t_s"])
+        np.testing.assert_allclose(y, 1e3 * table[column], rtol=1e-15)
+    t, v, _ = lines["profile/velocity"]
+    _, s, _ = lines["profile/displacement"]
+    _, a, _ = lines["profile/acceleration"]
+    assert (t[0], t[-1]) == (0.0, pytest.approx(2.3797917, abs=1e-6))
+    assert np.max(v) == pytest.approx(16.0)
+    assert np.min(v) >= 0.0
+    assert set(np.round(a, 9)) == {37.5, 0.0, -37.5}
+    assert s[-1] == pytest.approx(31.25)
+    # Between dense points the displacement grows by the trapezoid rule on the velocity.
+    np.testing.assert_allclose(np.diff(s), 0.5 * (v[1:] + v[:-1]) * np.diff(t), atol=2e-4)
+
+
+def _switch_lines(ax) -> list[float]:
+    return sorted(float(line.get_xdata()[0]) for line in ax.get_lines() if not line.get_gid())
+
+
+def test_switch_times_are_marked_on_every_axis(seed_analysis, sideways_triangle):
+    profile = seed_analysis.profile
+    for figure in make_figures(seed_analysis).values():
+        for ax in figure.axes:
+            assert _switch_lines(ax) == pytest.approx([profile.t1_s, profile.t2_s])
+        texts = [t.get_text() for t in figure.axes[0].texts]
+        assert texts == ["t1 = 0.427 s", "t2 = 1.953 s"]
+    triangle = sideways_triangle.profile
+    assert triangle.is_triangular
+    for figure in make_figures(sideways_triangle).values():
+        assert _switch_lines(figure.axes[-1]) == pytest.approx([triangle.t1_s])
+
+
+def test_saved_files_are_pngs_of_the_figure_size(seed_analysis, tmp_path):
+    figures = make_figures(seed_analysis)
+    paths = save_figures(figures, tmp_path)
+    assert {key: path.name for key, path in paths.items()} == PLOT_FILES
+    for key, path in paths.items():
+        with Image.open(path) as image:
+            assert image.format == "PNG"
+            width, height = figures[key].get_size_inches() * figures[key].dpi
+            assert image.size == (round(width), round(height))
+
+
+def test_seed_figures_show_the_reports_values_in_the_holding_sign(seed_analysis):
+    times, table = load_appendix()
+    figures = make_figures(seed_analysis)
+    for part, prefix, sign in (("force", "external", 1.0), ("gravity", "gravity", -1.0)):
+        lines = _lines(figures[part])
+        for joint, symbol in (("theta2", "tau2"), ("s3", "f3")):
+            x, y, ax = lines[f"seed/{part}/{joint}"]
+            unit = "N" if joint == "s3" else "Nmm"
+            np.testing.assert_array_equal(x, times)
+            np.testing.assert_array_equal(y, sign * table[f"{prefix}_{symbol}_{unit}"])
+            labels = ax.get_legend_handles_labels()[1]
+            assert labels[0] == "rrp-pin"
+            assert labels[1].startswith("report, appendix A.1")
+    other = make_figures(rrp_pin.analyze(rrp_pin.Case(rate_hz=20.0)))
+    assert not any(key.startswith("seed/") for f in other.values() for key in _lines(f))
+
+
+def test_an_effort_that_is_zero_but_for_rounding_is_drawn_flat_at_zero(seed_arm):
+    analysis = rrp_pin.analyze(rrp_pin.Case(force_world=(0.0, 0.0, 0.0)), seed_arm)
+    for ax in make_figures(analysis)["force"].axes:
+        assert ax.get_ylim() == (-1.0, 1.0)
+    loaded = make_figures(analysis)["gravity"].axes[0]
+    assert loaded.get_ylim() != (-1.0, 1.0)

@@ -1,0 +1,132 @@
+"""report.md: its tables read back to the analysis, in the report's units and layout."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+import rrp_pin
+from rrp_pin.outputs.plots import PLOT_FILES
+from rrp_pin.outputs.report import ReportFiles, report_markdown
+from rrp_pin.outputs.seed_table import load_appendix
+
+
+def _tables(text: str) -> dict[str, list[list[str]]]:
+    """Each markdown table under its section heading (the last table wins)."""
+    tables: dict[str, list[list[str]]] = {}
+    section, rows = "", []
+    for line in [*text.splitlines(), ""]:
+        if line.startswith("## "):
+            section = line[3:]
+        if line.startswith("|"):
+            rows.append([c.strip() for c in line.strip("|").split("|")])
+        elif rows:
+            tables[f"{section}/{len(tables)}"] = rows
+            rows = []
+    return tables
+
+
+def _section_tables(text: str, section: str) -> list[list[list[str]]]:
+    return [rows for key, rows in _tables(text).items() if key.startswith(section + "/")]
+
+
+@pytest.fixture(scope="module")
+def seed_analysis() -> rrp_pin.Analysis:
+    return rrp_pin.analyze()
+
+
+@pytest.fixture(scope="module")
+def seed_report(seed_analysis) -> str:
+    return report_markdown(seed_analysis)
+
+
+def test_appendix_layout_table_holds_the_efforts_in_report_units(seed_analysis, seed_report):
+    a1, poses = _section_tables(seed_report, "Data (layout of the report's appendix A.1)")
+    header, _, *rows = a1
+    assert header == [
+        "t (s)",
+        "gravity τ1 (N·mm)",
+        "gravity τ2 (N·mm)",
+        "gravity f3 (N)",
+        "external τ1 (N·mm)",
+        "external τ2 (N·mm)",
+        "external f3 (N)",
+    ]
+    values = np.array([[float(c) for c in row] for row in rows])
+    scale = np.array([1e3, 1e3, 1.0])
+    np.testing.assert_allclose(values[:, 0], seed_analysis.t_s, atol=5e-4)
+    np.testing.assert_allclose(values[:, 1:4], seed_analysis.gravity * scale, atol=0.05)
+    np.testing.assert_allclose(values[:, 4:7], seed_analysis.force * scale, atol=0.05)
+    np.testing.assert_allclose(values[:, 3], seed_analysis.gravity[:, 2], atol=5e-4)  # N, .3f
+    np.testing.assert_allclose(values[:, 6], seed_analysis.force[:, 2], atol=5e-4)
+    header, _, *rows = poses
+    assert header[:7] == [
+        "t (s)",
+        "theta1 (deg)",
+        "theta2 (deg)",
+        "s3 (mm)",
+        "x (mm)",
+        "y (mm)",
+        "z (mm)",
+    ]
+    values = np.array([[float(c) for c in row] for row in rows])
+    np.testing.assert_allclose(values[:, 1:3], np.degrees(seed_analysis.q[:, :2]), atol=5e-4)
+    np.testing.assert_allclose(
+        values[:, 3:7], 1e3 * np.column_stack([seed_analysis.q[:, 2], seed_analysis.p_m]), atol=5e-4
+    )
+    np.testing.assert_allclose(values[:, 7:], seed_analysis.total * scale, atol=0.05)
+
+
+def test_peaks_table_gives_value_and_time(seed_analysis, seed_report):
+    (peaks,) = _section_tables(seed_report, "Peak holding efforts")
+    assert peaks[0] == ["effort", "gravity", "tip force", "total"]
+    cells = {row[0]: row[1:] for row in peaks[2:]}
+    assert cells["τ2 (N·mm)"] == ["1839.4 at 0.000 s", "-2132.4 at 2.380 s", "-602.0 at 2.380 s"]
+    assert cells["f3 (N)"][1] == "-15.000 at 0.000 s"
+    assert cells["τ1 (N·mm)"][0] == "0.0 at 0.000 s"
+
+
+def test_seed_comparison_lists_each_disagreeing_cell_with_its_erratum(seed_analysis, seed_report):
+    (table,) = _section_tables(seed_report, "Comparison with the report")
+    header, _, *rows = table
+    assert header == ["t (s)", "column", "report", "this analysis (report's sign)", "erratum"]
+    assert [row[4] for row in rows].count("E2") == 24
+    assert [row[4] for row in rows].count("E3") == 4
+    assert len(rows) == 28
+    times, appendix = load_appendix()
+    row = next(r for r in rows if r[:2] == ["2.000", "gravitational τ2 (N·mm)"])
+    i = int(np.flatnonzero(times == 2.0)[0])
+    assert float(row[2]) == appendix["gravity_tau2_Nmm"][i]
+    assert float(row[3]) == pytest.approx(-1e3 * seed_analysis.gravity[i, 1], abs=5e-4)
+    assert "134 agree" in seed_report
+    assert "[docs/seed-errata.md](docs/seed-errata.md)" in seed_report
+    assert "opposite sign (erratum E1)" in seed_report
+
+
+def test_figures_and_the_still_are_embedded(seed_report):
+    for name in PLOT_FILES.values():
+        assert f"]({name})" in seed_report
+    assert "](scene.png)" in seed_report
+    assert "[scene.html](scene.html)" in seed_report
+
+
+def test_without_a_still_the_report_says_why(seed_analysis):
+    text = report_markdown(seed_analysis, ReportFiles(scene_png=None, scene_note="no Chromium"))
+    assert "No still of the scene: no Chromium" in text
+    assert "scene.png" not in text
+
+
+def test_another_case_has_no_seed_comparison_and_its_own_values(seed_arm):
+    case = rrp_pin.Case(force_world=(0.0, 0.0, -10.0), gravity_world=(0.0, 0.0, -1.62))
+    text = report_markdown(rrp_pin.analyze(case, seed_arm))
+    assert "This is not the seed case" in text
+    assert "E1" not in text
+    assert "| tip force F (world axes, on the arm) | (0, 0, -10) | N |" in text
+    assert "| gravity g | (0, 0, -1.62) | m/s² |" in text
+
+
+def test_no_negative_zero_or_nan_is_printed(seed_report):
+    assert not re.search(r"(?<![\d.])-0\.0+(?!\d*[1-9])\b", seed_report)
+    assert "nan" not in seed_report.lower()

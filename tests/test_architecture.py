@@ -1,0 +1,147 @@
+"""The package's shape: stages that import one way, small modules, explicit exports."""
+
+from __future__ import annotations
+
+import ast
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+import rrp_pin
+
+PACKAGE = Path(rrp_pin.__file__).parent
+
+# Stages from the first to the last; a module may import from its own stage and earlier ones.
+FOUNDATION = ("rrp_pin.errors", "rrp_pin._validate", "rrp_pin._markdown", "rrp_pin.stopwatch")
+ANALYSIS = ("rrp_pin.case", "rrp_pin.config", "rrp_pin.analysis", "rrp_pin.result")
+STAGES = (
+    ("foundation", FOUNDATION),
+    ("model", ("rrp_pin.model",)),
+    ("motion", ("rrp_pin.motion",)),
+    ("design", ("rrp_pin.design",)),
+    ("analysis", (*ANALYSIS, "rrp_pin.describe")),
+    ("outputs", ("rrp_pin.outputs",)),
+    ("interface", ("rrp_pin.cli", "rrp_pin.__main__", "rrp_pin")),
+)
+
+# Every name rrp_pin exported before the package was split into stages.
+EXPORTS_BEFORE_THE_SPLIT = (
+    "Analysis",
+    "Arm",
+    "ArmParams",
+    "AxisSingularityError",
+    "Case",
+    "ConfigError",
+    "Envelope",
+    "InvalidValueError",
+    "ModelBuildError",
+    "Peak",
+    "RRPError",
+    "RenderError",
+    "ResultCheckError",
+    "Robot",
+    "RobotSpec",
+    "Sizing",
+    "StraightPath",
+    "TrackingError",
+    "TrapezoidalProfile",
+    "UnreachableError",
+    "Written",
+    "analyze",
+    "build_arm",
+    "envelope",
+    "load_config",
+    "load_robot",
+    "make_figures",
+    "report_markdown",
+    "scene_html",
+    "seed_case",
+    "size_actuators",
+    "write_artifacts",
+)
+
+
+def _modules() -> dict[str, Path]:
+    out = {}
+    for path in sorted(PACKAGE.rglob("*.py")):
+        parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        out[name] = path
+    return out
+
+
+def _stage(module: str) -> int:
+    best = None
+    for index, (_, prefixes) in enumerate(STAGES):
+        for prefix in prefixes:
+            inside = module == prefix or module.startswith(prefix + ".")
+            if inside and (best is None or len(prefix) > best[1]):
+                best = (index, len(prefix))
+    if best is None:
+        raise AssertionError(f"{module} belongs to no stage: add it to STAGES")
+    return best[0]
+
+
+def _imported(module: str, path: Path) -> set[str]:
+    """Every rrp_pin module ``module`` imports, anywhere in it (functions, TYPE_CHECKING)."""
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found |= {alias.name for alias in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            for alias in node.names:
+                child = f"{node.module}.{alias.name}"
+                is_module = importlib.util.find_spec(node.module) is not None and (
+                    child in _modules()
+                )
+                found.add(child if is_module else node.module)
+    return {name for name in found if name == "rrp_pin" or name.startswith("rrp_pin.")}
+
+
+@pytest.mark.parametrize("module", sorted(_modules()))
+def test_imports_run_from_later_stages_to_earlier_ones(module):
+    path = _modules()[module]
+    later = {
+        name: STAGES[_stage(name)][0]
+        for name in _imported(module, path)
+        if _stage(name) > _stage(module)
+    }
+    assert later == {}, f"{module} ({STAGES[_stage(module)][0]}) imports from a later stage"
+
+
+def test_the_stage_rule_catches_an_upward_import():
+    assert _stage("rrp_pin.model.arm") < _stage("rrp_pin.motion.workspace")
+    assert _stage("rrp_pin.design.envelope") < _stage("rrp_pin.outputs.plots")
+    assert _imported("rrp_pin.model.arm", _modules()["rrp_pin.model.arm"]) >= {
+        "rrp_pin.model.reach"
+    }
+
+
+@pytest.mark.parametrize("module", sorted(_modules()))
+def test_modules_are_small_and_say_what_they_export(module):
+    path = _modules()[module]
+    text = path.read_text(encoding="utf-8")
+    assert len(text.splitlines()) <= 300, f"{module} has more than 300 lines"
+    if path.name != "__main__.py":
+        names = {
+            target.id
+            for node in ast.parse(text).body
+            if isinstance(node, ast.Assign)
+            for target in node.targets
+            if isinstance(target, ast.Name)
+        }
+        assert "__all__" in names, f"{module} has no __all__"
+
+
+def test_every_name_exported_before_the_split_still_works():
+    missing = [name for name in EXPORTS_BEFORE_THE_SPLIT if not hasattr(rrp_pin, name)]
+    assert missing == []
+    assert set(EXPORTS_BEFORE_THE_SPLIT) <= set(rrp_pin.__all__)
+    assert all(hasattr(rrp_pin, name) for name in rrp_pin.__all__)
+
+
+def test_each_stage_of_several_modules_is_a_subpackage():
+    for _, prefixes in STAGES[1:4] + STAGES[5:6]:
+        (prefix,) = prefixes
+        assert (PACKAGE / prefix.split(".")[1] / "__init__.py").is_file(), prefix
