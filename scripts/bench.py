@@ -103,17 +103,18 @@ def _analyze_once(out: Path) -> tuple[float, dict[str, float]]:
     return wall, stages
 
 
-def bench_analyze(runs: int) -> None:
-    """Time ``analyze.py`` on the seed case ``runs`` times, with its stage timings."""
+def bench_analyze(runs: int, warm_ups: int = 1) -> None:
+    """Time ``analyze.py`` on the seed case ``runs`` times, after ``warm_ups`` untimed runs."""
     with tempfile.TemporaryDirectory() as work:
-        _analyze_once(Path(work) / "warm-up")
+        for k in range(warm_ups):
+            _analyze_once(Path(work) / f"warm-up{k}")
         results = [_analyze_once(Path(work) / f"run{k}") for k in range(runs)]
     walls = [wall for wall, _ in results]
     median = statistics.median(walls)
     stages = results[walls.index(median)][1]
     total = stages.pop("total")
     outside = median - total
-    print(f"analyze.py on the seed case, every artefact, {runs} runs after a warm-up:")
+    print(f"analyze.py on the seed case, every artefact, {runs} runs after {warm_ups} warm-ups:")
     print(f"  wall: median {median:.2f} s (min {min(walls):.2f}, max {max(walls):.2f})")
     print(f"  stages of the median run: python start and exit {outside:.2f} s, ", end="")
     print(", ".join(f"{name} {s:.2f} s" for name, s in stages.items()))
@@ -126,9 +127,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--configs", type=int, default=200_000)
     parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--warm-ups", type=int, default=1, help="untimed runs first (file cache)")
     args = parser.parse_args()
     bench_statics(args.configs)
-    bench_analyze(args.runs)
+    bench_analyze(args.runs, args.warm_ups)
 
 
 if __name__ == "__main__":

@@ -506,7 +506,11 @@ def test_timings_name_every_stage(tmp_path):
 
 def test_bench_script_prints_its_ratios(tmp_path):
     result = subprocess.run(
-        [sys.executable, str(ROOT / "scripts" / "bench.py"), "--configs", "3000", "--runs", "1"],
+        [
+            sys.executable,
+            str(ROOT / "scripts" / "bench.py"),
+            *["--configs", "3000", "--runs", "1", "--warm-ups", "0"],
+        ],
         cwd=tmp_path,
         capture_output=True,
         text=True,

@@ -2,7 +2,8 @@
 
 Whatever the config, the command exits 0 or 2 (1 would be an internal error: a bug), prints
 no traceback, says one line on a bad input, and leaves the output folder either complete
-(a good run) or exactly as it was (a bad one).
+(a good run) or exactly as it was (a bad one). Reading a config and analysing it is cheap,
+so many configs go that far; fewer go through the whole command, which draws every output.
 """
 
 from __future__ import annotations
@@ -14,11 +15,14 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
 from hypothesis import event, given, settings
 from hypothesis import strategies as st
 from independent import OUTPUT_FILES
 
 from rrp_pin import cli
+from rrp_pin.analysis import analyze
+from rrp_pin.errors import RRPError
 
 OUTPUTS = set(OUTPUT_FILES) - {"scene.png"}  # run with --no-still
 SENSIBLE = {
@@ -94,7 +98,27 @@ def _digest(folder: Path) -> dict[str, str]:
     return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.iterdir())}
 
 
-@settings(max_examples=80)
+@settings(max_examples=200)
+@given(text=configs())
+def test_any_config_is_analysed_or_refused_with_one_line_that_says_why(tmp_path, text):
+    config = tmp_path / "case.toml"
+    config.write_text(text, encoding="utf-8")
+    try:
+        result = analyze(config)
+    except RRPError as error:  # any other exception is a bug, and fails the test
+        message = str(error)
+    else:
+        message = ""
+    if message:
+        event("refused")
+        assert "Traceback" not in message
+        return
+    event("analysed")
+    result.check()
+    assert np.all(np.isfinite(result.total))
+
+
+@settings(max_examples=30)
 @given(text=configs())
 def test_any_config_gives_a_clean_result_or_one_line_and_an_untouched_folder(tmp_path, text):
     config = tmp_path / "case.toml"
