@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import tomllib
 from pathlib import Path
@@ -11,7 +12,7 @@ import pytest
 
 import rrp_pin
 from rrp_pin.case import SEED_MOVE_M, Case
-from rrp_pin.config import SCHEMA, load_config, parse_config
+from rrp_pin.config import SCHEMA, case_as_config, load_config, parse_config
 from rrp_pin.model import ArmParams
 
 
@@ -206,3 +207,23 @@ def test_robot_table_makes_a_robot_case(tmp_path):
 def test_bad_robot_tables_name_the_key(data, message):
     with pytest.raises((rrp_pin.ConfigError, rrp_pin.InvalidValueError), match=message):
         parse_config(data, "c.toml")
+
+
+def test_a_case_as_config_reads_back_as_the_same_case(tmp_path):
+
+    (tmp_path / "arm.urdf").write_text("<robot name='x'/>")
+    text = (
+        '[robot]\nurdf = "arm.urdf"\ntip_frame = "tip"\nq_start = [0.1, 0.2]\n'
+        "[load]\nforce = [1, 2, 3]\n[profile]\nrate = 20\n[limits]\neffort = [5, 6]\n"
+    )
+    (tmp_path / "case.toml").write_text(text)
+    case = load_config(tmp_path / "case.toml")
+    data = case_as_config(case)
+    assert data["robot"]["urdf"] == str((tmp_path / "arm.urdf").resolve())
+    assert data["limits"] == {"effort": [5.0, 6.0]}
+    assert "path" not in data  # no start or end given: the defaults stay defaults
+    assert parse_config(data) == dataclasses.replace(
+        case, arm=dataclasses.replace(case.arm, urdf=str((tmp_path / "arm.urdf").resolve()))
+    )
+    seed = rrp_pin.seed_case()
+    assert parse_config(case_as_config(seed)) == seed
