@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from rrp_pin._markdown import fixed, table, vec
-from rrp_pin.describe import effort_decimals, effort_scale, effort_symbol
+from rrp_pin.describe import effort_decimals, effort_symbol, peak_values
 from rrp_pin.model.params import ArmParams
 from rrp_pin.outputs.plots import PLOT_FILES
 from rrp_pin.outputs.report_tables import data_section, seed_section, sizing_section
@@ -118,16 +118,13 @@ def _convention_section(analysis: Analysis) -> list[str]:
 
 
 def _peaks_section(analysis: Analysis) -> list[str]:
-    peaks = {(p.joint, p.part): p for p in analysis.peaks()}
-    rows = []
-    for j, joint in enumerate(analysis.joint_names):
-        scale, unit = effort_scale(analysis, j)
-        cells = [f"{effort_symbol(joint)} ({unit})"]
-        for part in ("gravity", "force", "total"):
-            peak = peaks[(joint, part)]
-            value = fixed(scale * peak.value, effort_decimals(unit))
-            cells.append(f"{value} at {peak.time_s:.3f} s")
-        rows.append(cells)
+    rows = [
+        [
+            f"{effort_symbol(joint)} ({values[0][1]})",
+            *(f"{fixed(v, effort_decimals(unit))} at {t:.3f} s" for v, unit, t in values),
+        ]
+        for joint, values in peak_values(analysis)
+    ]
     return [
         "## Peak holding efforts",
         "",
