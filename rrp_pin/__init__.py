@@ -36,7 +36,7 @@ from rrp_pin.errors import (
     UnreachableError,
 )
 from rrp_pin.model import Arm, ArmParams, Robot, RobotSpec, build_arm, load_robot
-from rrp_pin.motion import StraightPath, TrapezoidalProfile
+from rrp_pin.motion import Segment, StraightPath, Task, TrapezoidalProfile
 from rrp_pin.outputs import (
     Scene,
     Written,
@@ -66,8 +66,10 @@ __all__ = [
     "Robot",
     "RobotSpec",
     "Scene",
+    "Segment",
     "Sizing",
     "StraightPath",
+    "Task",
     "TrackingError",
     "TrapezoidalProfile",
     "UnreachableError",

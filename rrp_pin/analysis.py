@@ -1,8 +1,9 @@
-"""Holding efforts sample by sample along the path: the main workflow.
+"""Holding efforts sample by sample along the task: the main workflow.
 
-:func:`analyze` samples the time-optimal profile, places the tip on the straight path,
-solves the joints in closed form and asks Pinocchio for the gravity and tip-force parts
-of the holding efforts (see :mod:`rrp_pin.model.arm` for the convention).
+:func:`analyze` samples the task (one straight move, or several through via points, each
+with its own time-optimal profile), places the tip on it, solves the joints in closed form
+(the RRP arm) or by damped least squares (a robot) and asks Pinocchio for the gravity and
+tip-force parts of the holding efforts (see :mod:`rrp_pin.model.arm` for the convention).
 """
 
 from __future__ import annotations
@@ -19,9 +20,8 @@ from rrp_pin.model import kinematics
 from rrp_pin.model.arm import Arm, build_arm
 from rrp_pin.model.robot import Robot, RobotSpec, load_robot
 from rrp_pin.motion import workspace
-from rrp_pin.motion.axis_warning import axis_approach
-from rrp_pin.motion.path import StraightPath
-from rrp_pin.motion.profile import TrapezoidalProfile
+from rrp_pin.motion.axis_warning import axis_warnings
+from rrp_pin.motion.task import Task
 from rrp_pin.motion.tracking import track_points
 from rrp_pin.result import Analysis
 
@@ -52,7 +52,7 @@ def analyze(
     arm
         The arm (or robot) built for ``case.arm``; built here when omitted.
     near_axis_fraction
-        RRP arm: warn when the path passes closer to the theta1 axis than this fraction
+        RRP arm: warn when a segment passes closer to the theta1 axis than this fraction
         of ``s3_max``, or when theta1 must turn faster than its URDF velocity limit.
 
     Returns
@@ -64,8 +64,8 @@ def analyze(
     ------
     UnreachableError, AxisSingularityError
         RRP arm: if any point of the path (not only a sample) lies out of reach or on
-        the theta1 axis; the error names the first such point and when the tip would
-        get there.
+        the theta1 axis; the error names the first such point, its segment and when the
+        tip would get there.
     TrackingError
         A robot: if the tip cannot be put on a sample's point.
     InvalidValueError
@@ -85,17 +85,17 @@ def analyze(
         raise InvalidValueError(
             "arm", getattr(arm, "params", arm), f"an arm built for the case's {case.arm}"
         )
-    path = case.path()
-    profile = case.profile(path)
-    workspace.check_path(path, profile, case.arm.d1, case.arm.stroke)
-    t = profile.sample_times(case.rate_hz)
-    p = path.point(profile.position(t))  # on the segment check_path has cleared
+    task = case.task()
+    workspace.check_task(task, case.arm.d1, case.arm.stroke)
+    t = task.sample_times(case.rate_hz)
+    p = task.point(t)  # on the segments check_task has cleared
     q = kinematics.ik(p, case.arm.d1)
-    warning = axis_approach(path, profile).warning(
+    warnings = axis_warnings(
+        task,
         near_axis_m=near_axis_fraction * case.arm.s3_max,
         velocity_limit_radps=float(arm.model.velocityLimit[0]),
     )
-    return _samples(case, arm, path, profile, t, q, p, () if warning is None else (warning,))
+    return _samples(case, arm, task, t, q, p, warnings)
 
 
 def _analyze_robot(case: Case, robot: Arm | Robot | None) -> Analysis:
@@ -104,30 +104,31 @@ def _analyze_robot(case: Case, robot: Arm | Robot | None) -> Analysis:
         robot = load_robot(spec)  # type: ignore[arg-type]
     elif not isinstance(robot, Robot) or robot.spec != spec:
         raise InvalidValueError("arm", robot, f"a robot loaded for the case's {spec}")
-    path = case.path(home_tip_m=robot.fk(robot.q_start))
-    case.check_move(path)
-    profile = case.profile(path)
-    t = profile.sample_times(case.rate_hz)
-    p = path.point(profile.position(t))
+    task = case.task(home_tip_m=robot.fk(robot.q_start))
+    t = task.sample_times(case.rate_hz)
+    p = task.point(t)
     q = track_points(robot.model, robot.tip_frame_id, p, robot.q_start, t)
-    return _samples(case, robot, path, profile, t, q, p, ())
+    return _samples(case, robot, task, t, q, p, ())
 
 
 def _samples(
     case: Case,
     arm: Arm | Robot,
-    path: StraightPath,
-    profile: TrapezoidalProfile,
+    task: Task,
     t: Array,
     q: Array,
     p: Array,
     warnings: tuple[str, ...],
 ) -> Analysis:
+    if case.dwell_s > 0 and not case.via_m:
+        warnings += (
+            f"[profile] dwell = {case.dwell_s:g} s has no effect: the tip rests only at via "
+            "points, and this path has none ([path] via)",
+        )
     return Analysis(
         case=case,
         arm=arm,
-        path=path,
-        profile=profile,
+        task=task,
         joint_names=arm.joint_names,
         prismatic=arm.prismatic,
         t_s=t,

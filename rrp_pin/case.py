@@ -8,12 +8,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike
 
-from rrp_pin._validate import as_positive, as_vector, check_metres
+from rrp_pin._validate import as_finite, as_positive, as_vector, check_metres
 from rrp_pin.errors import InvalidValueError
 from rrp_pin.model.params import ArmParams
 from rrp_pin.model.robot import RobotSpec
-from rrp_pin.motion.path import StraightPath
-from rrp_pin.motion.profile import TrapezoidalProfile
+from rrp_pin.motion.task import Task
 
 __all__ = ["SEED_MOVE_M", "Case", "seed_case"]
 
@@ -46,10 +45,15 @@ class Case:
         Path start [m]; ``None`` is the arm's home tip position.
     end_m
         Path end [m]; ``None`` is the start moved by the seed's move :data:`SEED_MOVE_M`.
+    via_m
+        Points [m] the tip runs through, stopping at each, between start and end; the
+        path is then a task of several straight moves (:class:`~rrp_pin.motion.task.Task`).
     v_max_mps, a_max_mps2
-        Speed [m/s] and acceleration [m/s^2] limits of the tip along the path.
+        Speed [m/s] and acceleration [m/s^2] limits of the tip along each move.
     rate_hz
         Sampling rate [Hz].
+    dwell_s
+        Rest [s] at each via point.
     effort_limits
         Effort limit of each joint [N·m or N] for actuator sizing; ``None`` takes the
         URDF's.
@@ -60,9 +64,11 @@ class Case:
     gravity_world: Vector = (0.0, 0.0, -9.81)
     start_m: Vector | None = None
     end_m: Vector | None = None
+    via_m: tuple[Vector, ...] = ()
     v_max_mps: float = 0.016
     a_max_mps2: float = 0.0375
     rate_hz: float = 10.0
+    dwell_s: float = 0.0
     effort_limits: tuple[float, ...] | None = None
 
     def __post_init__(self) -> None:
@@ -72,41 +78,39 @@ class Case:
             value = getattr(self, name)
             if value is not None:
                 object.__setattr__(self, name, _vector(name[:-2], value))
+        via = tuple(_vector(f"via[{i}]", p) for i, p in enumerate(self.via_m))
+        object.__setattr__(self, "via_m", via)
         for name, unit in (("v_max_mps", "v_max"), ("a_max_mps2", "a_max"), ("rate_hz", "rate")):
             object.__setattr__(self, name, as_positive(unit, getattr(self, name)))
+        dwell = as_finite("dwell", self.dwell_s)
+        if dwell < 0:
+            raise InvalidValueError("dwell", self.dwell_s, "a rest time of 0 s or more")
+        object.__setattr__(self, "dwell_s", dwell)
         for name in ("start_m", "end_m"):
             if getattr(self, name) is not None:
                 check_metres(name[:-2], getattr(self, name))
+        for i, point in enumerate(via):
+            check_metres(f"via[{i}]", point)
         if self.effort_limits is not None:
             limits = tuple(as_positive("effort", v) for v in self.effort_limits)
             object.__setattr__(self, "effort_limits", limits)
         if isinstance(self.arm, ArmParams) or self.start_m is not None:
-            self.check_move(self.path())
+            self.task()  # refuses a segment of no length, or too many samples
 
-    def check_move(self, path: StraightPath) -> None:
-        """Refuse a path of no length, or one whose profile at ``rate_hz`` has too many samples.
-
-        Raises
-        ------
-        InvalidValueError
-            Named ``end`` or ``rate``.
-        """
-        if path.length_m == 0.0:
-            raise InvalidValueError(
-                "end",
-                tuple(path.end_m.tolist()),
-                "a point other than the start (the path would have no length)",
-            )
-        self.profile(path).sample_count(self.rate_hz)  # refuses too many samples
-
-    def path(self, home_tip_m: ArrayLike | None = None) -> StraightPath:
-        """The straight path of the tip, with defaults resolved.
+    def task(self, home_tip_m: ArrayLike | None = None) -> Task:
+        """The tip's task: straight moves from the start through the via points to the end.
 
         Parameters
         ----------
         home_tip_m
             The tip position [m] a missing start defaults to; the RRP arm's home tip when
             omitted (a robot's start configuration has to be solved for it).
+
+        Raises
+        ------
+        InvalidValueError
+            Named ``end`` or ``via[i]`` for a point equal to the one before it, ``rate``
+            for a rate that gives too many samples, ``start`` when no start is known.
         """
         if self.start_m is not None:
             start = np.array(self.start_m)
@@ -117,12 +121,10 @@ class Case:
         else:
             raise InvalidValueError("start", None, "a start point, or the robot's start tip")
         end = np.array(self.end_m) if self.end_m is not None else start + SEED_MOVE_M
-        return StraightPath(start, end)
-
-    def profile(self, path: StraightPath | None = None) -> TrapezoidalProfile:
-        """The time-optimal profile along ``path`` (:meth:`path` when omitted)."""
-        length = (path or self.path()).length_m
-        return TrapezoidalProfile(length, self.v_max_mps, self.a_max_mps2)
+        points = np.vstack([start, *(np.array(p) for p in self.via_m), end])
+        task = Task.through(points, self.v_max_mps, self.a_max_mps2, dwell_s=self.dwell_s)
+        task.sample_count(self.rate_hz)  # refuses too many samples
+        return task
 
 
 def seed_case() -> Case:

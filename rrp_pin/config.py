@@ -16,7 +16,7 @@ from rrp_pin.case import Case
 from rrp_pin.errors import ConfigError, InvalidValueError
 from rrp_pin.model.params import ArmParams
 from rrp_pin.model.robot import RobotSpec
-from rrp_pin.motion.path import StraightPath
+from rrp_pin.motion.task import Task
 
 __all__ = ["SCHEMA", "KeySpec", "case_as_config", "load_config", "parse_config"]
 
@@ -29,7 +29,7 @@ class KeySpec:
     ----------
     kind
         ``"number"``, ``"vector"`` (three numbers), ``"string"``, ``"numbers"`` or
-        ``"strings"`` (lists of any length).
+        ``"strings"`` (lists of any length), ``"points"`` (a non-empty list of vectors).
     unit
         SI unit of the value.
     field
@@ -61,11 +61,13 @@ SCHEMA: dict[str, dict[str, KeySpec]] = {
     "path": {
         "start": KeySpec("vector", "m", "start_m", "path start; default: the home tip position"),
         "end": KeySpec("vector", "m", "end_m", "path end; default: start + the seed's move"),
+        "via": KeySpec("points", "m", "via_m", "points between start and end, a stop at each"),
     },
     "profile": {
         "v_max": KeySpec("number", "m/s", "v_max_mps", "speed limit of the tip"),
         "a_max": KeySpec("number", "m/s^2", "a_max_mps2", "acceleration limit of the tip"),
         "rate": KeySpec("number", "Hz", "rate_hz", "sampling rate"),
+        "dwell": KeySpec("number", "s", "dwell_s", "rest at each via point (default 0)"),
     },
     "robot": {
         "urdf": KeySpec("string", "", "urdf", "path of a URDF file (relative to the config)"),
@@ -93,12 +95,13 @@ def _suggest(word: str, choices: list[str]) -> str:
     return f"did you mean {close[0]!r}? " if close else ""
 
 
-def _check_type(name: str, spec: KeySpec, value: object) -> object:
-    def is_number(v: object) -> bool:
-        return isinstance(v, int | float) and not isinstance(v, bool)
+def _is_number(v: object) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool)
 
+
+def _check_type(name: str, spec: KeySpec, value: object) -> object:
     if spec.kind == "number":
-        if not is_number(value):
+        if not _is_number(value):
             raise InvalidValueError(name, value, f"a number in {spec.unit}")
         return float(value)  # type: ignore[arg-type]
     if spec.kind == "string":
@@ -106,14 +109,36 @@ def _check_type(name: str, spec: KeySpec, value: object) -> object:
             raise InvalidValueError(name, value, "a string in quotes")
         return value
     if spec.kind in ("numbers", "strings"):
-        check = is_number if spec.kind == "numbers" else (lambda v: isinstance(v, str))
+        check = _is_number if spec.kind == "numbers" else (lambda v: isinstance(v, str))
         what = f"numbers in {spec.unit}" if spec.kind == "numbers" else "strings in quotes"
         if not isinstance(value, list) or not all(check(v) for v in value):
             raise InvalidValueError(name, value, f"a list of {what}")
         return tuple(float(v) if spec.kind == "numbers" else v for v in value)
+    if spec.kind == "points":
+        return _check_points(name, spec, value)
+    return _check_vector(name, spec, value)
+
+
+def _check_points(name: str, spec: KeySpec, value: object) -> tuple[tuple[float, ...], ...]:
+    expected = f"a list of points [[x, y, z], ...] in {spec.unit}"
+    if not isinstance(value, list):
+        raise InvalidValueError(name, value, expected)
+    if not value:
+        raise InvalidValueError(
+            name, value, expected, "it is empty: leave the key out for a single straight move"
+        )
+    if not all(isinstance(v, list) for v in value):
+        raise InvalidValueError(
+            name, value, expected, "one point is written [[x, y, z]], with two brackets"
+        )
+    vector = KeySpec("vector", spec.unit, spec.field, spec.doc)
+    return tuple(_check_vector(f"{name}[{i}]", vector, v) for i, v in enumerate(value))
+
+
+def _check_vector(name: str, spec: KeySpec, value: object) -> tuple[float, ...]:
     expected = f"a vector of 3 numbers [x, y, z] in {spec.unit}"
     key = name.split()[-1]
-    if is_number(value):
+    if _is_number(value):
         raise InvalidValueError(
             name, value, expected, f"a single number is not a vector: write {key} = [x, y, z]"
         )
@@ -121,7 +146,7 @@ def _check_type(name: str, spec: KeySpec, value: object) -> object:
         raise InvalidValueError(name, value, expected)
     if len(value) != 3:
         raise InvalidValueError(name, value, expected, f"it has {len(value)}")
-    if not all(is_number(v) for v in value):
+    if not all(_is_number(v) for v in value):
         raise InvalidValueError(name, value, expected, "every element must be a number")
     return tuple(float(v) for v in value)
 
@@ -186,8 +211,16 @@ def parse_config(data: dict[str, object], source: str = "config") -> Case:
         return Case(arm=arm, **case_values)  # type: ignore[arg-type]
     except InvalidValueError as error:
         raise InvalidValueError(
-            _ERROR_NAMES.get(error.name, error.name), error.value, error.expected, error.hint
+            _config_name(error.name), error.value, error.expected, error.hint
         ) from None
+
+
+def _config_name(name: str) -> str:
+    """``[table] key`` for a value name of the case's checks (``via[1]``: ``[path] via[1]``)."""
+    key, bracket, index = name.partition("[")
+    if key in _ERROR_NAMES:
+        return _ERROR_NAMES[key] + bracket + index
+    return name
 
 
 def load_config(path: str | Path) -> Case:
@@ -216,20 +249,20 @@ def load_config(path: str | Path) -> Case:
     return parse_config(data, source)
 
 
-def case_as_config(case: Case, path: StraightPath | None = None) -> dict[str, dict[str, object]]:
+def case_as_config(case: Case, task: Task | None = None) -> dict[str, dict[str, object]]:
     """The config (CONTRACT's schema, SI units) that :func:`parse_config` turns into ``case``.
 
     Keys whose value is a default behaviour (``None``: no start point, the URDF's effort
-    limits) are left out, as in a config that does not give them; a URDF path is made
-    absolute.
+    limits; no via points) are left out, as in a config that does not give them; a URDF
+    path is made absolute.
 
     Parameters
     ----------
     case
         The case.
-    path
-        Its resolved path: when given, ``[path] start`` and ``end`` are its end points
-        (so that a robot's start, found from ``q_start``, is explicit too).
+    task
+        Its resolved task: when given, ``[path] start`` and ``end`` are its first and last
+        points (so that a robot's start, found from ``q_start``, is explicit too).
     """
     arm_table = "robot" if isinstance(case.arm, RobotSpec) else "arm"
     out: dict[str, dict[str, object]] = {}
@@ -240,10 +273,12 @@ def case_as_config(case: Case, path: StraightPath | None = None) -> dict[str, di
         values: dict[str, object] = {}
         for key, spec in keys.items():
             value = getattr(source, spec.field)
-            if path is not None and spec.field in ("start_m", "end_m"):
-                value = getattr(path, spec.field).tolist()
+            if task is not None and spec.field in ("start_m", "end_m"):
+                value = task.points_m[0 if spec.field == "start_m" else -1].tolist()
             if key == "urdf" and value is not None:
                 value = str(Path(value).resolve())  # the config may be read from elsewhere
+            if key == "via":
+                value = [list(point) for point in value] or None
             if value is not None:
                 values[key] = list(value) if isinstance(value, tuple) else value
         if values:

@@ -77,19 +77,31 @@ def arm_text(analysis: Analysis) -> str:
 
 
 def case_line(analysis: Analysis) -> str:
-    """The case in one line: arm, loads, path and profile."""
-    case, profile, path = analysis.case, analysis.profile, analysis.path
-    shape = "triangular" if profile.is_triangular else "trapezoidal"
-    return (
-        f"{arm_text(analysis)}; "
+    """The case in one line: arm, loads, path (or task) and profile."""
+    case, task = analysis.case, analysis.task
+    loads = (
         f"F = ({', '.join(f'{f:g}' for f in case.force_world)}) N, "
-        f"g = ({', '.join(f'{g:g}' for g in case.gravity_world)}) m/s^2; "
-        f"path {1e3 * path.length_m:.4g} mm from {_mm(path.start_m)} to {_mm(path.end_m)} mm; "
-        f"{shape} profile v_max = {1e3 * case.v_max_mps:.4g} mm/s, "
-        f"a_max = {1e3 * case.a_max_mps2:.4g} mm/s^2: t1 = {profile.t1_s:.3f} s, "
-        f"t2 = {profile.t2_s:.3f} s, T = {profile.duration_s:.3f} s; "
-        f"{len(analysis.t_s)} samples at {case.rate_hz:g} Hz"
+        f"g = ({', '.join(f'{g:g}' for g in case.gravity_world)}) m/s^2"
     )
+    limits = f"v_max = {1e3 * case.v_max_mps:.4g} mm/s, a_max = {1e3 * case.a_max_mps2:.4g} mm/s^2"
+    samples = f"{len(analysis.t_s)} samples at {case.rate_hz:g} Hz"
+    points = task.points_m
+    if len(task.segments) == 1:
+        profile = task.segments[0].profile
+        shape = "triangular" if profile.is_triangular else "trapezoidal"
+        motion = (
+            f"path {1e3 * task.length_m:.4g} mm from {_mm(points[0])} to {_mm(points[-1])} mm; "
+            f"{shape} profile {limits}: t1 = {profile.t1_s:.3f} s, "
+            f"t2 = {profile.t2_s:.3f} s, T = {profile.duration_s:.3f} s"
+        )
+    else:
+        via = ", ".join(_mm(p) for p in points[1:-1])
+        motion = (
+            f"task of {len(task.segments)} moves, {1e3 * task.length_m:.4g} mm from "
+            f"{_mm(points[0])} through {via} to {_mm(points[-1])} mm, "
+            f"{task.dwell_s:g} s rest at each via point; {limits}: T = {task.duration_s:.3f} s"
+        )
+    return f"{arm_text(analysis)}; {loads}; {motion}; {samples}"
 
 
 def peak_values(analysis: Analysis) -> list[tuple[str, list[tuple[float, str, float]]]]:

@@ -27,12 +27,13 @@ def _fmt_point_mm(point_m: Sequence[float]) -> str:
     return "(" + ", ".join(f"{1e3 * c:.6g}" for c in point_m) + ") mm"
 
 
-def _fmt_where(time_s: float | None, index: int | None) -> str:
+def _fmt_where(time_s: float | None, index: int | None, segment: int | None = None) -> str:
+    where = f" on segment {segment}" if segment is not None else ""
     if time_s is not None:
-        return f" at t = {time_s:.4g} s"
+        return where + f" at t = {time_s:.4g} s"
     if index is not None:
-        return f" at index {index}"
-    return ""
+        return where + f" at index {index}"
+    return where
 
 
 class RRPError(Exception):
@@ -100,6 +101,8 @@ class UnreachableError(RRPError):
         Where along a path the point lies, when known.
     worst_reach_m, worst_time_s
         For a path: the reach [m] furthest outside the stroke, and when [s].
+    segment
+        For a task of several moves: the number of the segment (1 for the first).
     """
 
     def __init__(
@@ -112,6 +115,7 @@ class UnreachableError(RRPError):
         index: int | None = None,
         worst_reach_m: float | None = None,
         worst_time_s: float | None = None,
+        segment: int | None = None,
     ) -> None:
         self.point_m = tuple(float(c) for c in point_m)
         self.reach_m = float(reach_m)
@@ -120,6 +124,7 @@ class UnreachableError(RRPError):
         self.index = index
         self.worst_reach_m = worst_reach_m
         self.worst_time_s = worst_time_s
+        self.segment = segment
         lo, hi = self.stroke_m
         needs = f"it needs s3 = {1e3 * self.reach_m:.6g} mm"
         if worst_reach_m is not None and abs(worst_reach_m - self.reach_m) > 1e-9:
@@ -127,7 +132,7 @@ class UnreachableError(RRPError):
             needs += f" there, and {side} to {1e3 * worst_reach_m:.6g} mm"
             needs += f" at t = {worst_time_s:.4g} s," if worst_time_s is not None else ","
         super().__init__(
-            f"point {_fmt_point_mm(self.point_m)}{_fmt_where(time_s, index)} is out of "
+            f"point {_fmt_point_mm(self.point_m)}{_fmt_where(time_s, index, segment)} is out of "
             f"reach: {needs} but the stroke is [{1e3 * lo:.6g}, {1e3 * hi:.6g}] mm; move "
             "the point or change a2/s3_max"
         )
@@ -144,6 +149,8 @@ class AxisSingularityError(RRPError):
         Its distance from the theta1 axis [m].
     time_s, index
         Where along a path the point lies, when known.
+    segment
+        For a task of several moves: the number of the segment (1 for the first).
     """
 
     def __init__(
@@ -153,13 +160,15 @@ class AxisSingularityError(RRPError):
         *,
         time_s: float | None = None,
         index: int | None = None,
+        segment: int | None = None,
     ) -> None:
         self.point_m = tuple(float(c) for c in point_m)
         self.distance_m = float(distance_m)
         self.time_s = time_s
         self.index = index
+        self.segment = segment
         super().__init__(
-            f"point {_fmt_point_mm(self.point_m)}{_fmt_where(time_s, index)} is on the "
+            f"point {_fmt_point_mm(self.point_m)}{_fmt_where(time_s, index, segment)} is on the "
             f"theta1 axis (x = y = 0, distance {self.distance_m:.3g} m), where theta1 is "
             "undefined; move the path away from the z axis"
         )

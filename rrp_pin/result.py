@@ -21,8 +21,7 @@ from rrp_pin.design.sizing import Sizing, size_actuators
 from rrp_pin.errors import MissingExtraError, ResultCheckError
 from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
-from rrp_pin.motion.path import StraightPath
-from rrp_pin.motion.profile import TrapezoidalProfile
+from rrp_pin.motion.task import Task
 
 if TYPE_CHECKING:
     import pandas
@@ -69,10 +68,9 @@ class Analysis:
         The analysed case.
     arm
         The arm or robot it was analysed with.
-    path
-        The tip's straight path, defaults resolved.
-    profile
-        Its motion profile.
+    task
+        The tip's straight moves and their profiles, defaults resolved (one segment
+        unless the case has via points).
     joint_names
         Names of the joints, in column order.
     prismatic
@@ -88,14 +86,13 @@ class Analysis:
     force
         Holding efforts against the tip force [N·m or N], shape ``(N, n)``.
     warnings
-        One-line warnings about the case that do not stop the analysis (a path near the
-        theta1 axis).
+        One-line warnings about the case that do not stop the analysis (a segment near
+        the theta1 axis).
     """
 
     case: Case
     arm: Arm | Robot = field(repr=False)
-    path: StraightPath
-    profile: TrapezoidalProfile
+    task: Task
     joint_names: tuple[str, ...]
     prismatic: tuple[bool, ...]
     t_s: Array
@@ -112,8 +109,13 @@ class Analysis:
 
     @property
     def path_s_m(self) -> Array:
-        """Distance along the path at each sample [m]."""
-        return self.profile.position(self.t_s)
+        """Distance along the task's path at each sample [m], from its start."""
+        return self.task.distance(self.t_s)
+
+    @property
+    def segment(self) -> NDArray[np.int64]:
+        """The segment each sample belongs to, 1 for the first (:class:`~rrp_pin.Task`)."""
+        return self.task.segment_index(self.t_s) + 1
 
     @property
     def is_rrp(self) -> bool:
@@ -139,9 +141,10 @@ class Analysis:
         """Check the samples against each other; raise :class:`ResultCheckError` if not.
 
         Checks that the joints put the tip on the sampled points (Pinocchio's forward
-        kinematics of the model), that the points lie on the straight path at the
-        profile's distance, that the times run from 0 to T and include t1 and t2, and
-        that the sizing is consistent (:meth:`rrp_pin.Sizing.check`).
+        kinematics of the model), that the points lie on the task's segments at the
+        profile's distance, that the times increase from 0 to T and include every
+        segment's start, t1, t2 and end, and that the sizing is consistent
+        (:meth:`rrp_pin.Sizing.check`).
 
         Parameters
         ----------
@@ -153,16 +156,17 @@ class Analysis:
         fk_error = float(np.max(np.abs(self.arm.fk(self.q) - self.p_m)))
         if fk_error > position_tol_m:
             raise ResultCheckError("forward kinematics of q against p", fk_error, position_tol_m)
-        path_error = float(np.max(np.abs(self.path.point(self.path_s_m) - self.p_m)))
+        path_error = float(np.max(np.abs(self.task.point(self.t_s) - self.p_m)))
         if path_error > position_tol_m:
             raise ResultCheckError("tip points against the path", path_error, position_tol_m)
-        profile = self.profile
-        ends = (self.t_s[0], self.t_s[-1] - profile.duration_s)
-        gaps = [float(np.min(np.abs(self.t_s - t))) for t in (profile.t1_s, profile.t2_s)]
-        time_error = max([abs(float(e)) for e in ends] + gaps)
-        if time_error > time_tol_s or np.any(np.diff(self.t_s) <= 0):
+        t = self.t_s
+        gaps = [float(np.min(np.abs(t - s))) for s in self.task.switch_times_s]
+        time_error = max([abs(float(t[0])), abs(float(t[-1] - self.task.duration_s)), *gaps])
+        if time_error > time_tol_s or np.any(np.diff(t) <= 0):
             raise ResultCheckError(
-                "sample times (0, t1, t2, T, increasing)", time_error, time_tol_s
+                "sample times (0, every segment's start, t1, t2 and end, T, increasing)",
+                time_error,
+                time_tol_s,
             )
         self.sizing.check()
 
@@ -171,7 +175,9 @@ class Analysis:
 
         ``t_s``, one ``<joint>_rad`` or ``<joint>_m`` per joint, ``x_m, y_m, z_m``, then
         ``gravity_``, ``force_`` and ``total_<joint>_Nm`` (revolute) or ``_N``
-        (prismatic), then the profile: ``path_s_m``, ``speed_mps``, ``accel_mps2``, then
+        (prismatic), then the profile: ``path_s_m`` (along the whole task),
+        ``speed_mps``, ``accel_mps2`` (along the current segment), ``segment`` (1 for the
+        first), then
         the sizing: ``utilisation_<joint>``, ``worst_utilisation_<joint>`` (worst
         tip-force direction), ``payload_capacity_kg``, ``margin`` and ``limiting_joint``
         (a name).
@@ -185,11 +191,12 @@ class Analysis:
             values = getattr(self, part)
             for j, name in enumerate(names):
                 columns.append((f"{part}_{name}_{'N' if prismatic[j] else 'Nm'}", values[:, j]))
-        profile, t, sizing = self.profile, self.t_s, self.sizing
+        task, t, sizing = self.task, self.t_s, self.sizing
         columns += [
-            ("path_s_m", profile.position(t)),
-            ("speed_mps", profile.velocity(t)),
-            ("accel_mps2", profile.acceleration(t)),
+            ("path_s_m", task.distance(t)),
+            ("speed_mps", task.velocity(t)),
+            ("accel_mps2", task.acceleration(t)),
+            ("segment", self.segment),
         ]
         for part in ("utilisation", "worst_utilisation"):
             values = getattr(sizing, part)

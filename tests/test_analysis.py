@@ -50,7 +50,7 @@ def test_e2_fy_sign_flip_reproduces_the_reports_tau2_column(seed_analysis):
 
 def _state_at(time_s: float) -> np.ndarray:
     case = rrp_pin.seed_case()
-    return kinematics.ik(case.path().point(case.profile().position(time_s)), 0.125)[np.newaxis]
+    return kinematics.ik(case.task().point(time_s), 0.125)[np.newaxis]
 
 
 def test_e3_the_2_000_s_row_is_the_state_at_1_9898_s():
@@ -102,7 +102,7 @@ def test_check_passes_and_catches_a_corrupted_result(seed_analysis):
         rrp_pin.ResultCheckError, match=r"forward kinematics of q against p off by 1e-06"
     ):
         dataclasses.replace(seed_analysis, p_m=moved).check()
-    keep = ~np.isclose(seed_analysis.t_s, seed_analysis.profile.t1_s)
+    keep = ~np.isclose(seed_analysis.t_s, seed_analysis.task.segments[0].profile.t1_s)
     without_t1 = dataclasses.replace(
         seed_analysis,
         **{
@@ -111,7 +111,8 @@ def test_check_passes_and_catches_a_corrupted_result(seed_analysis):
         },
     )
     with pytest.raises(
-        rrp_pin.ResultCheckError, match=r"sample times \(0, t1, t2, T, increasing\)"
+        rrp_pin.ResultCheckError,
+        match=r"sample times \(0, every segment's start, t1, t2 and end, T, increasing\)",
     ):
         without_t1.check()
 
@@ -139,7 +140,8 @@ def test_unreachable_path_names_the_first_bad_point_and_time():
 def test_axis_crossing_between_samples_is_caught():
     # Through the z axis at the middle of the path, at t = T/2 = 4.633 s, between samples.
     case = rrp_pin.Case(start_m=(0.05, 0.05, 0.125), end_m=(-0.05, -0.05, 0.125))
-    assert not np.any(np.isclose(case.profile().sample_times(10.0), case.profile().duration_s / 2))
+    task = case.task()
+    assert not np.any(np.isclose(task.sample_times(10.0), task.duration_s / 2))
     with pytest.raises(
         rrp_pin.AxisSingularityError, match=r"point \(0, 0, 125\) mm at t = 4.633 s"
     ):

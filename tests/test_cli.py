@@ -198,7 +198,7 @@ BAD_INPUTS = {
     "unknown key": (
         "[profile]\nvmax = 0.1\n",
         "case.toml: unknown key 'vmax' in [profile]; did you mean 'v_max'? valid keys in "
-        "[profile]: v_max, a_max, rate",
+        "[profile]: v_max, a_max, rate, dwell",
     ),
     "unknown key, nothing close": (
         "[arm]\nmass = 1\n",

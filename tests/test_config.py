@@ -23,7 +23,7 @@ def test_empty_config_is_the_seed_case():
     assert case.force_world == (15.0, -20.0, 15.0)
     assert case.gravity_world == (0.0, 0.0, -9.81)
     assert (case.v_max_mps, case.a_max_mps2, case.rate_hz) == (0.016, 0.0375, 10.0)
-    path = case.path()
+    path = case.task().segments[0].path
     assert path.start_m.tolist() == [0.125, 0.0, 0.125]
     assert path.length_m == pytest.approx(0.03125)
 
@@ -37,8 +37,8 @@ def test_every_key_reaches_the_case():
     data = {
         "arm": {"d1": 0.2, "s3_max": 0.3, "a2": 0.05, "m1": 1, "m2": 2, "m3": 4},
         "load": {"force": [1, 2, 3], "gravity": [0, 0, -1.62]},
-        "path": {"start": [0.2, 0.1, 0.2], "end": [0.1, 0.2, 0.25]},
-        "profile": {"v_max": 0.1, "a_max": 0.2, "rate": 50},
+        "path": {"start": [0.2, 0.1, 0.2], "end": [0.1, 0.2, 0.25], "via": [[0.2, 0.2, 0.2]]},
+        "profile": {"v_max": 0.1, "a_max": 0.2, "rate": 50, "dwell": 0.25},
         "limits": {"effort": [10, 20, 30]},
     }
     case = parse_config(data)
@@ -47,14 +47,15 @@ def test_every_key_reaches_the_case():
     assert case.gravity_world == (0.0, 0.0, -1.62)
     assert case.start_m == (0.2, 0.1, 0.2)
     assert case.end_m == (0.1, 0.2, 0.25)
-    assert (case.v_max_mps, case.a_max_mps2, case.rate_hz) == (0.1, 0.2, 50.0)
+    assert case.via_m == ((0.2, 0.2, 0.2),)
+    assert (case.v_max_mps, case.a_max_mps2, case.rate_hz, case.dwell_s) == (0.1, 0.2, 50.0, 0.25)
     assert case.effort_limits == (10.0, 20.0, 30.0)
-    assert sum(len(keys) for keys in SCHEMA.values()) == 19  # with [robot]: its own test
+    assert sum(len(keys) for keys in SCHEMA.values()) == 21  # with [robot]: its own test
 
 
 def test_start_defaults_to_the_configured_home_and_end_to_the_seed_move():
     case = parse_config({"arm": {"d1": 0.3, "s3_max": 0.2}})
-    path = case.path()
+    path = case.task().segments[0].path
     assert path.start_m.tolist() == [0.2, 0.0, 0.3]
     assert (path.end_m - path.start_m).tolist() == pytest.approx(list(SEED_MOVE_M))
 
@@ -162,8 +163,8 @@ def test_readme_example_config_is_the_seed_case():
     assert case.arm == seed.arm
     assert (case.force_world, case.gravity_world) == (seed.force_world, seed.gravity_world)
     assert (case.v_max_mps, case.a_max_mps2, case.rate_hz) == (0.016, 0.0375, 10.0)
-    np.testing.assert_allclose(case.path().start_m, seed.path().start_m, atol=0)
-    np.testing.assert_allclose(case.path().end_m, seed.path().end_m, atol=5e-6)
+    np.testing.assert_allclose(case.task().points_m, seed.task().points_m, atol=5e-6)
+    np.testing.assert_array_equal(case.task().points_m[0], seed.task().points_m[0])
 
 
 def test_robot_table_makes_a_robot_case(tmp_path):

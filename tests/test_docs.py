@@ -68,7 +68,7 @@ def test_config_reference_is_the_schema():
         default = defaults.get(spec.field)
         if isinstance(default, float | int | tuple) and default != ():
             assert row[4] == _number_text(default), (table, key)
-        elif default == ():
+        elif default == () and spec.kind != "points":
             assert row[4] == "[]", (table, key)
         elif isinstance(default, str):
             assert row[4] == default, (table, key)

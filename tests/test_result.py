@@ -45,6 +45,7 @@ def test_columns_start_with_the_contract_then_profile_and_sizing(analysis):
         "path_s_m",
         "speed_mps",
         "accel_mps2",
+        "segment",
         *(f"utilisation_{j}" for j in JOINTS),
         *(f"worst_utilisation_{j}" for j in JOINTS),
         "payload_capacity_kg",

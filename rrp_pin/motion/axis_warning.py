@@ -15,9 +15,10 @@ import numpy as np
 
 from rrp_pin.motion.path import StraightPath
 from rrp_pin.motion.profile import TrapezoidalProfile
+from rrp_pin.motion.task import Task
 from rrp_pin.motion.workspace import closest_tau
 
-__all__ = ["AxisApproach", "axis_approach"]
+__all__ = ["AxisApproach", "axis_approach", "axis_warnings"]
 
 
 @dataclass(frozen=True)
@@ -34,12 +35,15 @@ class AxisApproach:
         Largest |dtheta1/dt| [rad/s] along the move.
     peak_time_s
         When it occurs [s].
+    segment
+        The segment's number in a task of several moves (``None`` for a single move).
     """
 
     distance_m: float
     closest_time_s: float
     peak_rate_radps: float
     peak_time_s: float
+    segment: int | None = None
 
     def warning(self, *, near_axis_m: float, velocity_limit_radps: float) -> str | None:
         """A one-line warning if the move comes near the axis or theta1 turns too fast.
@@ -60,8 +64,9 @@ class AxisApproach:
         fast = self.peak_rate_radps > velocity_limit_radps
         if not (near or fast):
             return None
+        where = "" if self.segment is None else f"segment {self.segment}: "
         return (
-            f"the path passes {1e3 * self.distance_m:.3g} mm from the theta1 axis "
+            f"{where}the path passes {1e3 * self.distance_m:.3g} mm from the theta1 axis "
             f"(at t = {self.closest_time_s:.4g} s), where theta1 must turn at up to "
             f"{self.peak_rate_radps:.3g} rad/s (at t = {self.peak_time_s:.4g} s; its limit is "
             f"{velocity_limit_radps:g} rad/s); the efforts hold, but check that theta1 can "
@@ -70,7 +75,12 @@ class AxisApproach:
 
 
 def axis_approach(
-    path: StraightPath, profile: TrapezoidalProfile, *, grid_points: int = 4001
+    path: StraightPath,
+    profile: TrapezoidalProfile,
+    *,
+    grid_points: int = 4001,
+    start_time_s: float = 0.0,
+    segment: int | None = None,
 ) -> AxisApproach:
     """Measure the move's closest approach to the theta1 axis and its fastest theta1.
 
@@ -86,6 +96,10 @@ def axis_approach(
         The motion along it.
     grid_points
         Number of evenly spaced times over ``[0, T]`` to look for the peak rate on.
+    start_time_s
+        Task time [s] at which the move starts: the times returned are task times.
+    segment
+        The move's number in a task of several (``None`` for a single move).
     """
     start_xy = path.start_m[:2]
     move_xy = (path.end_m - path.start_m)[:2]
@@ -98,4 +112,36 @@ def axis_approach(
     points = path.point(profile.position(times))
     rates = np.abs(profile.velocity(times) * moment) / np.sum(points[:, :2] ** 2, axis=1)
     peak = int(np.argmax(rates))
-    return AxisApproach(distance, closest_time, float(rates[peak]), float(times[peak]))
+    return AxisApproach(
+        distance,
+        start_time_s + closest_time,
+        float(rates[peak]),
+        start_time_s + float(times[peak]),
+        segment,
+    )
+
+
+def axis_warnings(
+    task: Task, *, near_axis_m: float, velocity_limit_radps: float
+) -> tuple[str, ...]:
+    """One warning (:meth:`AxisApproach.warning`) per segment of ``task`` that needs one.
+
+    Parameters
+    ----------
+    task
+        The tip's segments; none may meet the axis.
+    near_axis_m, velocity_limit_radps
+        As for :meth:`AxisApproach.warning`.
+    """
+    several = len(task.segments) > 1
+    approaches = (
+        axis_approach(
+            s.path, s.profile, start_time_s=s.start_s, segment=s.number if several else None
+        )
+        for s in task.segments
+    )
+    found = (
+        a.warning(near_axis_m=near_axis_m, velocity_limit_radps=velocity_limit_radps)
+        for a in approaches
+    )
+    return tuple(w for w in found if w is not None)

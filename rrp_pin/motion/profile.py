@@ -17,6 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rrp_pin._validate import as_positive
 from rrp_pin.errors import InvalidValueError
+from rrp_pin.motion.sampling import grid_count, merged_times
 
 __all__ = ["TrapezoidalProfile"]
 
@@ -127,18 +128,9 @@ class TrapezoidalProfile:
         InvalidValueError
             If the rate is not positive or gives more than ``max_samples`` samples.
         """
-        rate = as_positive("rate", rate_hz)
-        total = self.duration_s
-        count = math.floor(total * rate + merge_tol_s * rate) + 1
-        if count > max_samples:
-            raise InvalidValueError(
-                "rate",
-                rate_hz,
-                f"at most {max_samples / total:.3g} Hz for this move (T = {total:.4g} s; "
-                f"at most {max_samples:.0e} samples)",
-                "lower the rate, or raise v_max and a_max if the move is slower than meant",
-            )
-        return count
+        return grid_count(
+            self.duration_s, rate_hz, merge_tol_s=merge_tol_s, max_samples=max_samples
+        )
 
     def sample_times(
         self, rate_hz: float, *, merge_tol_s: float = 1e-9, max_samples: int = 1_000_000
@@ -160,13 +152,10 @@ class TrapezoidalProfile:
         InvalidValueError
             If the rate is not positive or gives more than ``max_samples`` samples.
         """
-        count = self.sample_count(rate_hz, merge_tol_s=merge_tol_s, max_samples=max_samples)
-        rate, total = float(rate_hz), self.duration_s
-        grid = np.arange(count) / rate
-        times = list(grid)
-        for special in (self.t1_s, self.t2_s, total):
-            close = [i for i, t in enumerate(times) if abs(t - special) <= merge_tol_s]
-            for i in reversed(close):
-                del times[i]
-            times.append(special)
-        return np.array(sorted(set(times)))
+        return merged_times(
+            self.duration_s,
+            rate_hz,
+            [self.t1_s, self.t2_s, self.duration_s],
+            merge_tol_s=merge_tol_s,
+            max_samples=max_samples,
+        )

@@ -19,8 +19,9 @@ import numpy as np
 from rrp_pin.errors import AxisSingularityError, UnreachableError
 from rrp_pin.motion.path import StraightPath
 from rrp_pin.motion.profile import TrapezoidalProfile
+from rrp_pin.motion.task import Task
 
-__all__ = ["SegmentExit", "check_path", "closest_tau", "first_exit"]
+__all__ = ["SegmentExit", "check_path", "check_task", "closest_tau", "first_exit"]
 
 
 @dataclass(frozen=True)
@@ -159,6 +160,8 @@ def check_path(
     *,
     reach_tol_m: float = 1e-12,
     axis_tol_m: float = 1e-12,
+    start_time_s: float = 0.0,
+    segment: int | None = None,
 ) -> None:
     """Raise for the first point of the whole segment outside the workspace.
 
@@ -170,6 +173,10 @@ def check_path(
         The motion along it, to say when the tip would reach the bad point.
     d1, stroke, reach_tol_m, axis_tol_m
         As for :func:`first_exit`.
+    start_time_s
+        Task time [s] at which the segment starts; the error's times are task times.
+    segment
+        The segment's number, for the error (``None`` for a single move).
 
     Raises
     ------
@@ -181,9 +188,9 @@ def check_path(
     bad = first_exit(path, d1, stroke, reach_tol_m=reach_tol_m, axis_tol_m=axis_tol_m)
     if bad is None:
         return
-    time_s = float(profile.time_at(bad.s_m))
+    time_s = start_time_s + float(profile.time_at(bad.s_m))
     if bad.on_axis:
-        raise AxisSingularityError(bad.point_m, bad.axis_distance_m, time_s=time_s)
+        raise AxisSingularityError(bad.point_m, bad.axis_distance_m, time_s=time_s, segment=segment)
     rel = path.start_m - np.array([0.0, 0.0, d1])
     delta = path.end_m - path.start_m
     if bad.reach_m <= stroke[0]:  # too close to R2: the worst point is the closest one
@@ -196,5 +203,43 @@ def check_path(
         stroke,
         time_s=time_s,
         worst_reach_m=float(np.linalg.norm(rel + tau * delta)),
-        worst_time_s=float(profile.time_at(tau * path.length_m)),
+        worst_time_s=start_time_s + float(profile.time_at(tau * path.length_m)),
+        segment=segment,
     )
+
+
+def check_task(
+    task: Task,
+    d1: float,
+    stroke: tuple[float, float],
+    *,
+    reach_tol_m: float = 1e-12,
+    axis_tol_m: float = 1e-12,
+) -> None:
+    """Raise for the first point of the task, segment by segment, outside the workspace.
+
+    Parameters
+    ----------
+    task
+        The tip's segments and their timing.
+    d1, stroke, reach_tol_m, axis_tol_m
+        As for :func:`first_exit`.
+
+    Raises
+    ------
+    AxisSingularityError, UnreachableError
+        As :func:`check_path`, for the first segment that leaves the workspace; the
+        error names the segment when the task has several and gives task times.
+    """
+    several = len(task.segments) > 1
+    for segment in task.segments:
+        check_path(
+            segment.path,
+            segment.profile,
+            d1,
+            stroke,
+            reach_tol_m=reach_tol_m,
+            axis_tol_m=axis_tol_m,
+            start_time_s=segment.start_s,
+            segment=segment.number if several else None,
+        )

@@ -10,6 +10,8 @@ import tempfile
 from collections.abc import Collection, Iterator
 from pathlib import Path
 
+import numpy as np
+
 from rrp_pin.errors import InvalidValueError
 from rrp_pin.result import Analysis
 
@@ -17,13 +19,18 @@ __all__ = ["staged_output", "write_reactions_csv"]
 
 
 def _cell(value: object) -> str:
-    return value if isinstance(value, str) else repr(float(value))  # type: ignore[arg-type]
+    if isinstance(value, str):
+        return value
+    if isinstance(value, int | np.integer):
+        return str(int(value))
+    return repr(float(value))  # type: ignore[arg-type]
 
 
 def write_reactions_csv(analysis: Analysis, path: Path) -> None:
     """Write ``reactions.csv``: a header row, then one row a sample, floats in full precision.
 
-    The columns are :meth:`rrp_pin.Analysis.columns`.
+    The columns are :meth:`rrp_pin.Analysis.columns`; integers (the ``segment`` column)
+    are written as integers.
     """
     columns = analysis.columns()
     with path.open("w", newline="", encoding="utf-8") as stream:

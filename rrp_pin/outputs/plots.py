@@ -53,29 +53,56 @@ def _new_figure(rows: int) -> tuple[Figure, list[Axes]]:
 
 
 def _mark_switch_times(axes: list[Axes], analysis: Analysis) -> None:
-    profile = analysis.profile
-    marks = [(profile.t1_s, "t1")]
-    if not profile.is_triangular:
-        marks.append((profile.t2_s, "t2"))
+    """Dashed lines at each segment's t1 and t2; for a task, solid lines at its boundaries."""
+    task = analysis.task
+    single = len(task.segments) == 1
     for ax in axes:
-        for t, _ in marks:
-            ax.axvline(t, color="0.45", linestyle="--", linewidth=0.9)
+        for segment in task.segments:
+            start, t1, t2, end = segment.switch_times_s
+            marks = [t1] if segment.profile.is_triangular else [t1, t2]
+            for t in marks:
+                line = ax.axvline(t, color="0.45", linestyle="--", linewidth=0.9)
+                line.set_gid(f"switch/{segment.number}")
+            if not single:
+                for t in (start, end) if task.dwell_s > 0 else (start,):
+                    line = ax.axvline(t, color="0.2", linewidth=1.0)
+                    line.set_gid(f"boundary/{segment.number}")
+        if not single and task.dwell_s > 0:
+            for segment in task.segments[:-1]:
+                ax.axvspan(segment.end_s, segment.end_s + task.dwell_s, color="0.93", zorder=0)
         ax.grid(True, color="0.9")
     top = axes[0]
-    for t, name in marks:
-        left = t > 0.75 * profile.duration_s  # keep a label near the end inside the axes
-        top.annotate(
-            f"{name} = {t:.3f} s",
-            xy=(t, 1.0),
-            xycoords=("data", "axes fraction"),
-            xytext=(-3 if left else 3, -12),
-            textcoords="offset points",
-            horizontalalignment="right" if left else "left",
-            fontsize=8,
-            color="0.3",
-        )
+    if single:
+        profile = task.segments[0].profile
+        labels = [(profile.t1_s, "t1")]
+        if not profile.is_triangular:
+            labels.append((profile.t2_s, "t2"))
+        for t, name in labels:
+            left = t > 0.75 * profile.duration_s  # keep a label near the end inside the axes
+            top.annotate(
+                f"{name} = {t:.3f} s",
+                xy=(t, 1.0),
+                xycoords=("data", "axes fraction"),
+                xytext=(-3 if left else 3, -12),
+                textcoords="offset points",
+                horizontalalignment="right" if left else "left",
+                fontsize=8,
+                color="0.3",
+            )
+    else:
+        for segment in task.segments:
+            top.annotate(
+                f"segment {segment.number}",
+                xy=(0.5 * (segment.start_s + segment.end_s), 1.0),
+                xycoords=("data", "axes fraction"),
+                xytext=(0, -12),
+                textcoords="offset points",
+                horizontalalignment="center",
+                fontsize=8,
+                color="0.2",
+            )
     axes[-1].set_xlabel("time t (s)")
-    axes[-1].set_xlim(0.0, profile.duration_s)
+    axes[-1].set_xlim(0.0, task.duration_s)
 
 
 def _effort_figure(analysis: Analysis, part: str, joints: list[int], title: str) -> Figure:
@@ -118,14 +145,14 @@ def _vector_text(values: tuple[float, float, float], unit: str) -> str:
 
 
 def _profile_figure(analysis: Analysis) -> Figure:
-    profile = analysis.profile
-    dense = np.linspace(0.0, profile.duration_s, _DENSE_POINTS)
-    dense = np.unique(np.concatenate([dense, [profile.t1_s, profile.t2_s]]))
+    task = analysis.task
+    dense = np.linspace(0.0, task.duration_s, _DENSE_POINTS)
+    dense = np.unique(np.concatenate([dense, task.switch_times_s]))
     figure, axes = _new_figure(3)
     rows = (
-        ("acceleration", profile.acceleration, "a (mm/s²)"),
-        ("velocity", profile.velocity, "v (mm/s)"),
-        ("displacement", profile.position, "s (mm)"),
+        ("acceleration", task.acceleration, "a (mm/s²)"),
+        ("velocity", task.velocity, "v (mm/s)"),
+        ("displacement", task.distance, "s (mm)"),
     )
     for ax, (name, function, label) in zip(axes, rows, strict=True):
         curve = ax.plot(dense, 1e3 * function(dense), linewidth=1.4)[0]
@@ -135,13 +162,21 @@ def _profile_figure(analysis: Analysis) -> Figure:
         dots.set_gid(f"profile/{name}/samples")
         ax.set_ylabel(label)
     _mark_switch_times(axes, analysis)
-    shape = "triangular" if profile.is_triangular else "trapezoidal"
-    figure.suptitle(
-        f"Time-optimal {shape} profile along the path: {1e3 * profile.length_m:.4g} mm\n"
-        f"v_max = {1e3 * profile.v_max_mps:.4g} mm/s, a_max = {1e3 * profile.a_max_mps2:.4g} "
-        f"mm/s², T = {profile.duration_s:.3f} s",
-        fontsize=10,
+    limits = (
+        f"v_max = {1e3 * task.segments[0].profile.v_max_mps:.4g} mm/s, "
+        f"a_max = {1e3 * task.segments[0].profile.a_max_mps2:.4g} mm/s², "
+        f"T = {task.duration_s:.3f} s"
     )
+    if len(task.segments) == 1:
+        profile = task.segments[0].profile
+        shape = "triangular" if profile.is_triangular else "trapezoidal"
+        title = f"Time-optimal {shape} profile along the path: {1e3 * task.length_m:.4g} mm"
+    else:
+        title = (
+            f"Time-optimal profile of each of {len(task.segments)} moves: "
+            f"{1e3 * task.length_m:.4g} mm, {task.dwell_s:g} s rest (shaded) at each via point"
+        )
+    figure.suptitle(f"{title}\n{limits}", fontsize=10)
     return figure
 
 

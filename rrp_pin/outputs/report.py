@@ -1,8 +1,9 @@
 """``report.md``: the analysis as a report a student can hand in, in the seed's units.
 
-Sections: the case, the sign convention, the peak efforts, the figures, the 3D still, the
-table in the layout of the seed's appendix A.1 (plus the poses and totals), and for the
-seed case the comparison with the report, cell by cell, pointing to ``docs/seed-errata.md``.
+Sections: the case, its segments, the sign convention, the peak efforts, the figures, the
+3D still, the table in the layout of the seed's appendix A.1 (plus the poses and totals),
+and for the seed case the comparison with the report, cell by cell, pointing to
+``docs/seed-errata.md``.
 """
 
 from __future__ import annotations
@@ -50,7 +51,7 @@ class ReportFiles:
 
 
 def _case_section(analysis: Analysis) -> list[str]:
-    case, profile, path = analysis.case, analysis.profile, analysis.path
+    case, task = analysis.case, analysis.task
     arm = case.arm
     if isinstance(arm, ArmParams):
         rows = [
@@ -68,27 +69,73 @@ def _case_section(analysis: Analysis) -> list[str]:
             ("locked joints", ", ".join(arm.locked_joints) or "none", ""),
         ]
         title = f"Robot {arm.name}, joints solved by damped least squares sample by sample"
+    points = task.points_m
     rows += [
         ("tip force F (world axes, on the arm)", vec(case.force_world), "N"),
         ("gravity g", vec(case.gravity_world), "m/s²"),
-        ("path start P0", vec(path.start_m, 1e3), "mm"),
-        ("path end P1", vec(path.end_m, 1e3), "mm"),
-        ("path length", f"{1e3 * path.length_m:.6g}", "mm"),
+        ("path start P0", vec(points[0], 1e3), "mm"),
+        *((f"via point P{k}", vec(p, 1e3), "mm") for k, p in enumerate(points[1:-1], 1)),
+        (f"path end P{len(points) - 1}", vec(points[-1], 1e3), "mm"),
+        ("path length", f"{1e3 * task.length_m:.6g}", "mm"),
         ("v_max, a_max", f"{1e3 * case.v_max_mps:.6g}, {1e3 * case.a_max_mps2:.6g}", "mm/s, mm/s²"),
-        (
-            "t1, t2, T",
-            f"{profile.t1_s:.6g}, {profile.t2_s:.6g}, {profile.duration_s:.6g}",
-            "s",
-        ),
-        ("samples", f"{len(analysis.t_s)} at {case.rate_hz:g} Hz, plus t1, t2, T", ""),
     ]
-    shape = "triangular" if profile.is_triangular else "trapezoidal"
+    if len(task.segments) == 1:
+        profile = task.segments[0].profile
+        rows.append(
+            ("t1, t2, T", f"{profile.t1_s:.6g}, {profile.t2_s:.6g}, {profile.duration_s:.6g}", "s")
+        )
+        shape = "triangular" if profile.is_triangular else "trapezoidal"
+        motion = f"a time-optimal {shape} profile along a straight path"
+        switches = "t1, t2, T"
+    else:
+        rows += [
+            ("rest at each via point", f"{task.dwell_s:.6g}", "s"),
+            ("task duration T", f"{task.duration_s:.6g}", "s"),
+        ]
+        motion = (
+            f"{len(task.segments)} straight moves, each with its own time-optimal profile, "
+            "the tip at rest at each via point (see Segments)"
+        )
+        switches = "every segment's start, t1, t2 and end"
+    rows.append(("samples", f"{len(analysis.t_s)} at {case.rate_hz:g} Hz, plus {switches}", ""))
     return [
         "## Case",
         "",
-        f"{title}; a time-optimal {shape} profile along a straight path.",
+        f"{title}; {motion}.",
         "",
         *table(["quantity", "value", "unit"], rows),
+    ]
+
+
+def _segments_section(analysis: Analysis) -> list[str]:
+    rows = []
+    for segment in analysis.task.segments:
+        path, profile, start = segment.path, segment.profile, segment.start_s
+        rows.append(
+            [
+                segment.number,
+                vec(path.start_m, 1e3),
+                vec(path.end_m, 1e3),
+                f"{1e3 * path.length_m:.6g}",
+                f"{start:.4f}",
+                f"{start + profile.t1_s:.4f}",
+                f"{start + profile.t2_s:.4f}",
+                f"{segment.end_s:.4f}",
+                f"{profile.duration_s:.4f}",
+                f"{1e3 * profile.v_peak_mps:.4g}",
+                "triangular" if profile.is_triangular else "trapezoidal",
+            ]
+        )
+    header = ["segment", "from (mm)", "to (mm)", "length (mm)", "start (s)", "t1 (s)"]
+    header += ["t2 (s)", "end (s)", "duration (s)", "peak speed (mm/s)", "profile"]
+    rest = analysis.task.dwell_s
+    note = f" and rests {rest:g} s at each via point" if len(rows) > 1 else ""
+    return [
+        "## Segments",
+        "",
+        f"Each segment starts and ends at rest{note}; times are from the start of the task.",
+        "",
+        *table(header, rows),
     ]
 
 
@@ -174,13 +221,16 @@ def report_markdown(analysis: Analysis, files: ReportFiles | None = None) -> str
         :class:`ReportFiles` when omitted.
     """
     files = files or ReportFiles()
+    moves = len(analysis.task.segments)
+    where = "a straight path" if moves == 1 else f"a task of {moves} straight moves"
     lines = [
-        f"# Quasi-static holding efforts of the {_arm_name(analysis)} along a straight path",
+        f"# Quasi-static holding efforts of the {_arm_name(analysis)} along {where}",
         "",
         f"Made by rrp-pin from the URDF `{analysis.arm.urdf_filename}` in Pinocchio; the samples",
         f"in SI units are in `reactions.csv`. Units here: mm, {_revolute_unit(analysis)}, N, s.",
         "",
         *_case_section(analysis),
+        *_segments_section(analysis),
         *_warnings_section(analysis),
         *_convention_section(analysis),
         *_peaks_section(analysis),

@@ -132,9 +132,9 @@ class _Scene:
         self.pinocchio_viz.initViewer(viewer=viewer)
         self.pinocchio_viz.loadViewerModel(ROOT_NODE)
         self.masses = _link_masses(arm.model)
-        path = analysis.path
         self.points_m = self.extent_points()  # the camera frames these too
-        self.size_m = max(path.length_m, float(np.ptp(self.points_m, axis=0).max()))
+        longest = max(s.path.length_m for s in analysis.task.segments)
+        self.size_m = max(longest, float(np.ptp(self.points_m, axis=0).max()))
         force = np.array(analysis.case.force_world)
         norm = float(np.linalg.norm(force))
         self.force_length_m = 0.45 * self.size_m
@@ -160,14 +160,15 @@ class _Scene:
         viewer["/Background"].set_property("top_color", [1.0, 1.0, 1.0])
         viewer["/Background"].set_property("bottom_color", [0.82, 0.84, 0.87])
         viewer["world_frame"].set_object(mg.triad(0.5 * size))
-        path = self.analysis.path
-        tube = viewer["path/tube"]
-        tube.set_object(mg.Cylinder(path.length_m, 0.006 * size), _material(_PATH_COLOR))
-        middle = 0.5 * (path.start_m + path.end_m)
-        tube.set_transform(_pose(_y_to(path.end_m - path.start_m), middle))
-        for name, point in (("start", path.start_m), ("end", path.end_m)):
-            viewer[f"path/{name}"].set_object(mg.Sphere(0.015 * size), _material(_PATH_COLOR))
-            viewer[f"path/{name}"].set_transform(_pose(np.eye(3), point))
+        for segment in self.analysis.task.segments:
+            path = segment.path
+            tube = viewer[f"path/tube_{segment.number}"]
+            tube.set_object(mg.Cylinder(path.length_m, 0.006 * size), _material(_PATH_COLOR))
+            middle = 0.5 * (path.start_m + path.end_m)
+            tube.set_transform(_pose(_y_to(path.end_m - path.start_m), middle))
+        for k, point in enumerate(self.analysis.task.points_m):
+            viewer[f"path/point_{k}"].set_object(mg.Sphere(0.015 * size), _material(_PATH_COLOR))
+            viewer[f"path/point_{k}"].set_transform(_pose(np.eye(3), point))
         heaviest = max((mass for *_, mass in self.masses), default=1.0)
         crowd = math.sqrt(3.0 / max(3, len(self.masses)))  # smaller markers on longer arms
         for _, link, mass in self.masses:

@@ -33,8 +33,7 @@ def _analysis(spec: RobotSpec, force=(0.0, 0.0, -10.0), **kwargs) -> rrp_pin.Ana
     return rrp_pin.Analysis(
         case=case,
         arm=robot,
-        path=case.path(),
-        profile=case.profile(),
+        task=case.task(),
         joint_names=robot.joint_names,
         prismatic=robot.prismatic,
         t_s=np.arange(12.0),

@@ -69,7 +69,7 @@ def test_the_tip_stays_on_the_line_within_a_micrometre(robot_case):
         assert np.linalg.norm(data.oMf[tip].translation - target) < 1e-6
         assert np.all(q >= model.lowerPositionLimit)
         assert np.all(q <= model.upperPositionLimit)
-    start, end = analysis.path.start_m, analysis.path.end_m
+    start, end = analysis.task.points_m[0], analysis.task.points_m[-1]
     off_line = np.cross(analysis.p_m - start, end - start) / np.linalg.norm(end - start)
     assert np.max(np.linalg.norm(off_line, axis=1)) < 1e-12
     analysis.check()

@@ -13,7 +13,8 @@ NEAR = rrp_pin.Case(start_m=(0.1, 0.005, 0.125), end_m=(-0.1, 0.005, 0.125))
 
 def _brute_force(case: rrp_pin.Case, count: int = 400_001) -> tuple[float, float]:
     """Distance from the axis and |dtheta1/dt| by finite differences on a fine time grid."""
-    profile, path = case.profile(), case.path()
+    segment = case.task().segments[0]
+    profile, path = segment.profile, segment.path
     t = np.linspace(0.0, profile.duration_s, count)
     p = path.point(profile.position(t))
     theta1 = np.unwrap(np.arctan2(p[:, 1], p[:, 0]))
@@ -31,22 +32,25 @@ def _brute_force(case: rrp_pin.Case, count: int = 400_001) -> tuple[float, float
     ids=["seed", "near", "oblique-fast"],
 )
 def test_distance_and_peak_rate_match_brute_force(case):
-    approach = axis_approach(case.path(), case.profile())
+    segment = case.task().segments[0]
+    approach = axis_approach(segment.path, segment.profile)
     distance, rate = _brute_force(case)
     assert approach.distance_m == pytest.approx(distance, rel=1e-6, abs=1e-9)
     assert approach.peak_rate_radps == pytest.approx(rate, rel=2e-3)
-    closest = case.path().point(case.profile().position(approach.closest_time_s))
+    closest = case.task().point(approach.closest_time_s)
     assert np.hypot(closest[0], closest[1]) == pytest.approx(approach.distance_m, rel=1e-9)
 
 
 def test_the_seed_case_gets_no_warning():
-    approach = axis_approach(rrp_pin.seed_case().path(), rrp_pin.seed_case().profile())
+    seed = rrp_pin.seed_case().task().segments[0]
+    approach = axis_approach(seed.path, seed.profile)
     assert approach.warning(near_axis_m=0.00625, velocity_limit_radps=1.0) is None
     assert rrp_pin.analyze().warnings == ()
 
 
 def test_near_or_fast_each_warn_and_the_message_has_the_numbers():
-    approach = axis_approach(NEAR.path(), NEAR.profile())
+    near = NEAR.task().segments[0]
+    approach = axis_approach(near.path, near.profile)
     message = approach.warning(near_axis_m=0.00625, velocity_limit_radps=1.0)
     assert message == (
         "the path passes 5 mm from the theta1 axis (at t = 6.463 s), where theta1 must turn at "

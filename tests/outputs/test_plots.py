@@ -80,7 +80,11 @@ def test_gravity_figure_leaves_out_tau1_only_when_gravity_never_loads_it(
     ]
     assert "(τ1 = 0 throughout)" in seed.get_suptitle()
     sideways = make_figures(sideways_triangle)["gravity"]
-    assert sorted(_lines(sideways)) == ["gravity/s3", "gravity/theta1", "gravity/theta2"]
+    assert sorted(k for k in _lines(sideways) if k.startswith("gravity/")) == [
+        "gravity/s3",
+        "gravity/theta1",
+        "gravity/theta2",
+    ]
     assert "throughout" not in sideways.get_suptitle()
 
 
@@ -118,17 +122,21 @@ def test_profile_series_are_the_table_and_the_limits(seed_analysis, tmp_path):
 
 
 def _switch_lines(ax) -> list[float]:
-    return sorted(float(line.get_xdata()[0]) for line in ax.get_lines() if not line.get_gid())
+    return sorted(
+        float(line.get_xdata()[0])
+        for line in ax.get_lines()
+        if (line.get_gid() or "").startswith("switch/")
+    )
 
 
 def test_switch_times_are_marked_on_every_axis(seed_analysis, sideways_triangle):
-    profile = seed_analysis.profile
+    profile = seed_analysis.task.segments[0].profile
     for figure in make_figures(seed_analysis).values():
         for ax in figure.axes:
             assert _switch_lines(ax) == pytest.approx([profile.t1_s, profile.t2_s])
         texts = [t.get_text() for t in figure.axes[0].texts]
         assert texts == ["t1 = 0.427 s", "t2 = 1.953 s"]
-    triangle = sideways_triangle.profile
+    triangle = sideways_triangle.task.segments[0].profile
     assert triangle.is_triangular
     for figure in make_figures(sideways_triangle).values():
         assert _switch_lines(figure.axes[-1]) == pytest.approx([triangle.t1_s])

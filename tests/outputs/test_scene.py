@@ -122,13 +122,13 @@ def test_the_animation_runs_through_the_samples_and_holds_the_end(seed):
 def test_path_force_and_world_frame_are_drawn(seed):
     analysis, _, commands = seed
     objects, transforms = _objects(commands), _transforms(commands)
-    path = analysis.case.path()
-    tube = objects["/meshcat/path/tube"]["geometries"][0]
+    path = analysis.case.task().segments[0].path
+    tube = objects["/meshcat/path/tube_1"]["geometries"][0]
     assert tube["height"] == pytest.approx(path.length_m)
-    pose = transforms["/meshcat/path/tube"]
+    pose = transforms["/meshcat/path/tube_1"]
     np.testing.assert_allclose(pose[:3, 3], 0.5 * (path.start_m + path.end_m), atol=1e-15)
     np.testing.assert_allclose(pose[:3, 1], path.direction, atol=1e-12)  # cylinder axis is y
-    np.testing.assert_allclose(transforms["/meshcat/path/end"][:3, 3], path.end_m, atol=1e-15)
+    np.testing.assert_allclose(transforms["/meshcat/path/point_1"][:3, 3], path.end_m, atol=1e-15)
     force = np.array(analysis.case.force_world)
     arrow = transforms["/meshcat/force"]
     np.testing.assert_allclose(arrow[:3, 1], force / np.linalg.norm(force), atol=1e-12)

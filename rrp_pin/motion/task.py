@@ -1,0 +1,273 @@
+"""A task of several moves: straight segments through via points, a rest at each.
+
+The tip starts at rest at the first point, runs a straight segment to the next point with
+its own time-optimal profile (:class:`~rrp_pin.motion.profile.TrapezoidalProfile`, the
+same ``v_max`` and ``a_max`` for every segment), stops there, rests ``dwell_s`` and goes
+on; it ends at rest at the last point. A single move is a task of one segment.
+
+Times are task times [s] from the start. A time at a boundary belongs to the segment that
+starts there (segment ``k`` covers ``[start_k, start_k+1)``, its own motion and the rest
+after it); the last segment also covers the task's end. At a switch time the
+acceleration is the profile's: the side after the switch at a segment's start, the side
+before at t1, t2 and a segment's end.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from rrp_pin._validate import as_finite
+from rrp_pin.errors import InvalidValueError
+from rrp_pin.motion.path import StraightPath
+from rrp_pin.motion.profile import TrapezoidalProfile
+from rrp_pin.motion.sampling import grid_count, merged_times
+
+__all__ = ["Segment", "Task"]
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True, eq=False)
+class Segment:
+    """One straight move of a task.
+
+    Attributes
+    ----------
+    number
+        Its number in the task, 1 for the first.
+    path
+        The straight path of the tip.
+    profile
+        The motion along it.
+    start_s
+        Task time [s] at which it starts.
+    distance_before_m
+        Path length [m] of the task before it.
+    """
+
+    number: int
+    path: StraightPath
+    profile: TrapezoidalProfile
+    start_s: float
+    distance_before_m: float
+
+    @property
+    def end_s(self) -> float:
+        """Task time [s] at which the tip arrives at the segment's end."""
+        return self.start_s + self.profile.duration_s
+
+    @property
+    def switch_times_s(self) -> tuple[float, float, float, float]:
+        """Task times [s] of its start, t1, t2 and end."""
+        p = self.profile
+        return (self.start_s, self.start_s + p.t1_s, self.start_s + p.t2_s, self.end_s)
+
+
+@dataclass(frozen=True, eq=False)
+class Task:
+    """Straight segments through ``points_m``, each timed by its own profile.
+
+    Build one with :meth:`through`.
+
+    Attributes
+    ----------
+    segments
+        The moves, in order.
+    dwell_s
+        Rest [s] at each via point.
+    """
+
+    segments: tuple[Segment, ...]
+    dwell_s: float = 0.0
+
+    @classmethod
+    def through(
+        cls,
+        points_m: ArrayLike,
+        v_max_mps: float,
+        a_max_mps2: float,
+        *,
+        dwell_s: float = 0.0,
+        names: Sequence[str] | None = None,
+    ) -> Task:
+        """The task from the first of ``points_m`` [m] through the others to the last.
+
+        Parameters
+        ----------
+        points_m
+            Start, via points and end [m], world frame, shape ``(K + 1, 3)``.
+        v_max_mps, a_max_mps2
+            Speed [m/s] and acceleration [m/s^2] limits of every segment.
+        dwell_s
+            Rest [s] at each via point, 0 or more.
+        names
+            What each point is called in messages (default ``start``, ``via[0]``, ...,
+            ``end``).
+
+        Raises
+        ------
+        InvalidValueError
+            If a point equals the one before it (a segment of no length), if there are
+            fewer than two points, or if ``dwell_s`` is negative or not finite.
+        """
+        points = np.asarray(points_m, dtype=float)
+        if points.ndim != 2 or points.shape[0] < 2 or points.shape[1] != 3:
+            raise InvalidValueError("points", points.tolist(), "two or more points [x, y, z] [m]")
+        if names is None:
+            names = ["start", *(f"via[{i}]" for i in range(len(points) - 2)), "end"]
+        dwell = as_finite("dwell", dwell_s)
+        if dwell < 0:
+            raise InvalidValueError("dwell", dwell_s, "a rest time of 0 s or more")
+        segments, start, before = [], 0.0, 0.0
+        for k in range(1, len(points)):
+            path = StraightPath(points[k - 1], points[k])
+            if path.length_m == 0.0:
+                if len(points) == 2:
+                    expected = "a point other than the start (the path would have no length)"
+                else:
+                    expected = (
+                        f"a point other than {names[k - 1]}, the point before it (segment {k} "
+                        "would have no length; remove one of the two or move it)"
+                    )
+                raise InvalidValueError(names[k], tuple(points[k].tolist()), expected)
+            profile = TrapezoidalProfile(path.length_m, v_max_mps, a_max_mps2)
+            segments.append(Segment(k, path, profile, start, before))
+            start += profile.duration_s + (dwell if k < len(points) - 1 else 0.0)
+            before += path.length_m
+        return cls(tuple(segments), dwell)
+
+    @property
+    def points_m(self) -> Array:
+        """Start, via points and end [m], shape ``(K + 1, 3)``."""
+        return np.vstack([self.segments[0].path.start_m, *(s.path.end_m for s in self.segments)])
+
+    @property
+    def length_m(self) -> float:
+        """Path length [m] of the whole task."""
+        last = self.segments[-1]
+        return last.distance_before_m + last.path.length_m
+
+    @property
+    def duration_s(self) -> float:
+        """Duration T [s] of the whole task, rests included."""
+        return self.segments[-1].end_s
+
+    @property
+    def switch_times_s(self) -> Array:
+        """Every segment's start, t1, t2 and end [s], task times, in order."""
+        return np.array([t for s in self.segments for t in s.switch_times_s])
+
+    def segment_index(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> NDArray[np.int64]:
+        """Index (0 for the first) of the segment each time [s] belongs to.
+
+        Parameters
+        ----------
+        t_s
+            Task times [s].
+        snap_tol_s
+            A time this close [s] before a segment's start belongs to that segment.
+        """
+        starts = np.array([s.start_s for s in self.segments]) - snap_tol_s
+        index = np.searchsorted(starts, np.asarray(t_s, dtype=float), side="right") - 1
+        return np.clip(index, 0, len(self.segments) - 1)
+
+    def _local(self, t_s: ArrayLike, snap_tol_s: float) -> tuple[NDArray[np.int64], Array]:
+        """Segment index and time within it [s], snapped to its switch times."""
+        t = np.asarray(t_s, dtype=float)
+        index = self.segment_index(t, snap_tol_s=snap_tol_s)
+        local = t - np.array([s.start_s for s in self.segments])[index]
+        switches = np.array(
+            [[0.0, s.profile.t1_s, s.profile.t2_s, s.profile.duration_s] for s in self.segments]
+        )[index]
+        nearest = np.argmin(np.abs(switches - local[..., np.newaxis]), axis=-1)
+        snapped = np.take_along_axis(switches, nearest[..., np.newaxis], axis=-1)[..., 0]
+        return index, np.where(np.abs(snapped - local) <= snap_tol_s, snapped, local)
+
+    def _each(self, t_s: ArrayLike, snap_tol_s: float, value: str) -> tuple[Array, Array]:
+        index, local = self._local(t_s, snap_tol_s)
+        out = np.zeros(local.shape)
+        for k, segment in enumerate(self.segments):
+            here = index == k
+            out[here] = getattr(segment.profile, value)(local[here])
+        return index, out
+
+    def distance(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> Array:
+        """Path length [m] covered at task times ``t_s`` [s], clamped to the task."""
+        index, s = self._each(t_s, snap_tol_s, "position")
+        return s + np.array([seg.distance_before_m for seg in self.segments])[index]
+
+    def point(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> Array:
+        """Tip points [m], world frame, at task times ``t_s`` [s], shape ``(..., 3)``.
+
+        Once a segment's motion is over, the point is its end point exactly.
+        """
+        index, s = self._each(t_s, snap_tol_s, "position")
+        starts = np.array([seg.path.start_m for seg in self.segments])[index]
+        ends = np.array([seg.path.end_m for seg in self.segments])[index]
+        directions = np.array([seg.path.direction for seg in self.segments])[index]
+        arrived = s >= np.array([seg.path.length_m for seg in self.segments])[index]
+        moving = starts + s[..., np.newaxis] * directions
+        return np.where(arrived[..., np.newaxis], ends, moving)
+
+    def velocity(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> Array:
+        """Speed along the path [m/s] at task times ``t_s`` [s]."""
+        return self._each(t_s, snap_tol_s, "velocity")[1]
+
+    def acceleration(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> Array:
+        """Acceleration along the current segment [m/s^2] at task times ``t_s`` [s]."""
+        return self._each(t_s, snap_tol_s, "acceleration")[1]
+
+    def sample_count(
+        self, rate_hz: float, *, merge_tol_s: float = 1e-9, max_samples: int = 1_000_000
+    ) -> int:
+        """Number of grid samples ``0, 1/rate, ...`` up to T (the switch times come on top).
+
+        Raises
+        ------
+        InvalidValueError
+            If the rate is not positive or gives more than ``max_samples`` samples.
+        """
+        return grid_count(
+            self.duration_s,
+            rate_hz,
+            merge_tol_s=merge_tol_s,
+            max_samples=max_samples,
+            what=self._what,
+        )
+
+    def sample_times(
+        self, rate_hz: float, *, merge_tol_s: float = 1e-9, max_samples: int = 1_000_000
+    ) -> Array:
+        """Sample times [s]: ``k / rate`` up to T plus every segment's start, t1, t2 and end.
+
+        Parameters
+        ----------
+        rate_hz
+            Sampling rate [Hz].
+        merge_tol_s
+            Times closer than this [s] are one sample (a switch time replaces a grid
+            time; of two switch times, the later stays).
+        max_samples
+            Refuse a rate that would give more grid samples than this.
+
+        Raises
+        ------
+        InvalidValueError
+            If the rate is not positive or gives more than ``max_samples`` samples.
+        """
+        return merged_times(
+            self.duration_s,
+            rate_hz,
+            self.switch_times_s,
+            merge_tol_s=merge_tol_s,
+            max_samples=max_samples,
+            what=self._what,
+        )
+
+    @property
+    def _what(self) -> str:
+        return "move" if len(self.segments) == 1 else "task"
