@@ -48,6 +48,27 @@ def rng() -> np.random.Generator:
     return np.random.default_rng(20261214)
 
 
+TASK_CONFIG = Path(__file__).resolve().parents[1] / "docs" / "examples" / "task.toml"
+"""A task of the seed's arm: two via points, 0.5 s rest at each."""
+
+
+@pytest.fixture(scope="session")
+def task_analysis() -> rrp_pin.Analysis:
+    """The example task (``docs/examples/task.toml``) analysed."""
+    return rrp_pin.analyze(TASK_CONFIG)
+
+
+@pytest.fixture(scope="session")
+def task_out(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The output folder of the command line's run of the example task (no still)."""
+    from rrp_pin.cli import main
+
+    out = tmp_path_factory.mktemp("task") / "out"
+    if main(["--config", str(TASK_CONFIG), "--no-still", "--out", str(out)]) != 0:
+        pytest.fail("the task run failed")
+    return out
+
+
 @pytest.fixture(scope="session")
 def seed_out(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The output folder of the command line's seed run (no still), made once."""

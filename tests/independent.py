@@ -8,6 +8,8 @@ finite differences of the potential energy and of the tip position (virtual work
 from __future__ import annotations
 
 import io
+import itertools
+import math
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
 
@@ -130,3 +132,41 @@ def random_configurations(
             rng.uniform(lo + 1e-4 * (hi - lo), hi, count),
         ]
     )
+
+
+def task_reference(
+    points: Array, v: float, a: float, dwell: float
+) -> tuple[float, list[float], Callable[[float], tuple[Array, int]]]:
+    """A task's duration, switch times and tip position, from bang-coast-bang kinematics.
+
+    Each move accelerates at ``a`` for ``ta``, coasts at ``v_peak`` for ``tc`` and
+    brakes for ``ta``: ``ta = v/a`` and ``tc = (L - v^2/a)/v`` when the move is long enough
+    to reach ``v``, else ``ta = sqrt(L/a)`` and ``tc = 0``; the tip rests ``dwell`` after
+    every move but the last. ``position(t)`` gives the point and the move's index (a
+    boundary belongs to the move that starts there).
+    """
+    moves, start = [], 0.0
+    for p, q in itertools.pairwise(points):
+        length = float(np.linalg.norm(q - p))
+        ta = v / a if length >= v * v / a else math.sqrt(length / a)
+        tc = (length - a * ta * ta) / (a * ta)
+        moves.append((p, (q - p) / length, length, start, ta, tc))
+        start += 2 * ta + tc + dwell
+    total = start - dwell
+
+    def position(t: float) -> tuple[Array, int]:
+        for k, (p, u, length, t0, ta, tc) in enumerate(moves):
+            next_start = moves[k + 1][3] if k + 1 < len(moves) else math.inf
+            if t < next_start:  # a boundary belongs to the move that starts there
+                tau = min(max(t - t0, 0.0), 2 * ta + tc)
+                if tau <= ta:
+                    s = 0.5 * a * tau**2
+                elif tau <= ta + tc:
+                    s = 0.5 * a * ta**2 + a * ta * (tau - ta)
+                else:
+                    s = length - 0.5 * a * (2 * ta + tc - tau) ** 2
+                return p + s * u, k
+        raise AssertionError("unreachable")
+
+    switches = [t0 + x for _, _, _, t0, ta, tc in moves for x in (0, ta, ta + tc, 2 * ta + tc)]
+    return total, switches, position

@@ -7,10 +7,20 @@ import re
 from pathlib import Path
 
 import numpy as np
+import pinocchio as pin
 import pytest
+from independent import (
+    gradient,
+    jacobian,
+    load_urdf,
+    potential_energy,
+    task_reference,
+    tip_position,
+)
 
 import rrp_pin
 from rrp_pin.model import closed_form, kinematics
+from rrp_pin.model.robot import RobotSpec
 from rrp_pin.outputs.seed_table import load_appendix
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -177,3 +187,136 @@ def test_analyze_takes_a_config_file_or_an_arm_alone(tmp_path):
 def test_analyze_names_a_missing_config_file(tmp_path):
     with pytest.raises(rrp_pin.ConfigError, match="config file not found"):
         rrp_pin.analyze(tmp_path / "none.toml")
+
+
+HOME = (0.125, 0.0, 0.125)
+VIA = ((0.10, -0.02, 0.10), (0.08, 0.04, 0.14))
+END = (0.06, 0.06, 0.10)
+
+
+def test_a_task_matches_an_independent_reference_at_every_sample(task_analysis):
+    """Profile from first principles, closed-form inverse kinematics, finite differences."""
+    analysis = task_analysis
+    case = analysis.case
+    assert (case.via_m, case.end_m, case.dwell_s) == (VIA, END, 0.5)  # docs/examples/task.toml
+    _, switches, position = task_reference(np.array([HOME, *VIA, END]), 0.016, 0.0375, 0.5)
+    reference = [position(float(t)) for t in analysis.t_s]
+    p = np.array([point for point, _ in reference])
+    np.testing.assert_allclose(analysis.p_m, p, atol=1e-12)
+    np.testing.assert_array_equal(analysis.segment, [k + 1 for _, k in reference])
+    assert all(np.min(np.abs(analysis.t_s - t)) < 1e-12 for t in switches)
+    rel = p - np.array([0.0, 0.0, 0.125])
+    q = np.column_stack(
+        [
+            np.arctan2(p[:, 1], p[:, 0]),
+            np.arctan2(rel[:, 2], np.hypot(rel[:, 0], rel[:, 1])),
+            np.linalg.norm(rel, axis=1),
+        ]
+    )
+    np.testing.assert_allclose(analysis.q, q, atol=1e-12)
+    robot = load_urdf(analysis.arm.urdf)
+    g = np.array(case.gravity_world)
+    for i in range(0, len(q), 4):  # every fourth sample: yourdfpy is slow
+        expected = gradient(lambda x: potential_energy(robot, x, g), q[i])
+        np.testing.assert_allclose(analysis.gravity[i], expected, atol=1e-7)
+        jac = jacobian(lambda x: tip_position(robot, x), q[i])
+        np.testing.assert_allclose(analysis.force[i], -jac.T @ FORCE, atol=1e-7)
+    analysis.check()
+
+
+def test_the_task_table_has_its_segments_and_rests(task_analysis):
+    table = dict(task_analysis.columns())
+    segment = table["segment"]
+    assert segment.dtype.kind == "i"
+    assert set(segment) == {1, 2, 3}
+    assert np.all(np.diff(segment) >= 0)
+    t = task_analysis.t_s
+    for number, via in enumerate(VIA, 1):
+        arrival = task_analysis.task.segments[number - 1].end_s
+        resting = (segment == number) & (t >= arrival)
+        assert np.count_nonzero(resting) == 6  # the arrival and five samples of the 0.5 s rest
+        assert np.all(table["speed_mps"][resting] == 0.0)
+        np.testing.assert_array_equal(task_analysis.p_m[resting], np.tile(via, (6, 1)))
+        assert np.ptp(task_analysis.total[resting], axis=0).max() == 0.0
+        moving = (segment == number) & (t > t[segment == number][0]) & (t < arrival)
+        assert np.all(table["speed_mps"][moving] > 0.0)
+
+
+def test_an_unreachable_via_point_names_its_segment_point_and_time():
+    # Segment 2 runs from (100, -20, 100) mm outwards to (200, 0, 125) mm: it leaves the
+    # 125 mm stroke at tau where |a + tau d| = 0.125 (a, d relative to R2).
+    case = rrp_pin.Case(via_m=(VIA[0], (0.2, 0.0, 0.125)), end_m=END)
+    a, d = np.array([0.10, -0.02, -0.025]), np.array([0.1, 0.02, 0.025])
+    tau = (-(a @ d) + np.sqrt((a @ d) ** 2 - (d @ d) * (a @ a - 0.125**2))) / (d @ d)
+    first = case.task().segments[0].profile.duration_s
+    second = rrp_pin.TrapezoidalProfile(float(np.linalg.norm(d)), 0.016, 0.0375)
+    when = first + float(second.time_at(tau * np.linalg.norm(d)))
+    point = 1e3 * (np.array(VIA[0]) + tau * d)
+    text = ", ".join(f"{c:.6g}" for c in point)
+    arrival = first + second.duration_s  # where the reach is largest: 200 mm
+    with pytest.raises(rrp_pin.UnreachableError) as info:
+        rrp_pin.analyze(case)
+    assert str(info.value) == (
+        f"point ({text}) mm on segment 2 at t = {when:.4g} s is out of reach: it needs s3 = 125 "
+        f"mm there, and up to 200 mm at t = {arrival:.4g} s, but the stroke is [0, 125] mm; "
+        "move the point or change a2/s3_max"
+    )
+    assert (info.value.segment, info.value.time_s) == (2, pytest.approx(when, abs=1e-9))
+
+
+def test_an_axis_crossing_on_a_later_segment_is_caught_between_samples():
+    # Segment 2 crosses the z axis at its middle, between samples: (50, 50) to (-50, -50) mm.
+    case = rrp_pin.Case(
+        start_m=(0.05, 0.05, 0.1), via_m=((0.05, 0.05, 0.125),), end_m=(-0.05, -0.05, 0.125)
+    )
+    task = case.task()
+    middle = task.segments[1].start_s + 0.5 * task.segments[1].profile.duration_s
+    assert np.min(np.abs(task.sample_times(10.0) - middle)) > 0.01
+    with pytest.raises(
+        rrp_pin.AxisSingularityError,
+        match=rf"^point \(0, 0, 125\) mm on segment 2 at t = {middle:.4g} s is on the theta1 axis",
+    ):
+        rrp_pin.analyze(case)
+
+
+def test_each_segment_near_the_axis_warns_by_its_number():
+    near = ((0.1, 0.005, 0.125), (-0.1, 0.005, 0.125))
+    case = rrp_pin.Case(start_m=(0.1, 0.05, 0.125), via_m=near, end_m=(-0.1, 0.05, 0.125))
+    warnings = rrp_pin.analyze(case).warnings
+    assert len(warnings) == 1
+    assert warnings[0].startswith("segment 2: the path passes 5 mm from the theta1 axis (at t = ")
+
+
+def test_a_rest_without_via_points_warns_that_it_does_nothing():
+    analysis = rrp_pin.analyze(rrp_pin.Case(dwell_s=1.0))
+    assert analysis.warnings == (
+        "[profile] dwell = 1 s has no effect: the tip rests only at via points, and this path "
+        "has none ([path] via)",
+    )
+    assert analysis.task.duration_s == rrp_pin.analyze().task.duration_s
+
+
+def test_a_robot_task_is_tracked_through_every_point():
+    spec = RobotSpec(
+        example_robot_data="ur5", tip_frame="tool0", q_start=(0.0, -1.2, 1.5, -1.9, -1.57, 0.0)
+    )
+    robot = rrp_pin.load_robot(spec)
+    start = robot.fk(robot.q_start)
+    points = start + np.array([[0.0, 0.0, 0.0], [0.05, 0.0, -0.05], [0.05, 0.08, -0.05]])
+    case = rrp_pin.Case(
+        arm=spec, via_m=(tuple(points[1]),), end_m=tuple(points[2]), v_max_mps=0.2, a_max_mps2=0.5
+    )
+    analysis = rrp_pin.analyze(case, robot)
+    model, data = robot.model, robot.model.createData()
+    frame = model.getFrameId("tool0")
+    for q, target in zip(analysis.q, analysis.p_m, strict=True):
+        pin.framesForwardKinematics(model, data, q)
+        assert np.linalg.norm(data.oMf[frame].translation - target) < 1e-6
+    for segment in analysis.task.segments:
+        i = int(np.flatnonzero(analysis.t_s == segment.end_s)[0])
+        np.testing.assert_allclose(analysis.p_m[i], points[segment.number], atol=1e-15)
+        here = analysis.segment == segment.number
+        offset = analysis.p_m[here] - segment.path.start_m
+        along = np.outer(offset @ segment.path.direction, segment.path.direction)
+        assert np.max(np.linalg.norm(offset - along, axis=1)) < 1e-12
+    analysis.check()

@@ -288,6 +288,50 @@ BAD_INPUTS = {
         "point (0, 0, 125) mm at t = 4.633 s is on the theta1 axis (x = y = 0, distance 0 m), "
         "where theta1 is undefined; move the path away from the z axis",
     ),
+    "an unreachable via point": (
+        "[path]\nvia = [[0.1, -0.02, 0.1], [0.3, 0, 0.125]]\nend = [0.06, 0.06, 0.1]\n",
+        # By hand: |a + tau d| = 125 mm from R2 at tau = 0.1085 of segment 2, 4.552 s in.
+        "point (121.698, -17.8302, 102.712) mm on segment 2 at t = 4.552 s is out of reach: it "
+        "needs s3 = 125 mm there, and up to 300 mm at t = 16.05 s, but the stroke is [0, 125] "
+        "mm; move the point or change a2/s3_max",
+    ),
+    "a via point equal to its neighbour": (
+        "[path]\nvia = [[0.1, -0.02, 0.1], [0.1, -0.02, 0.1]]\n",
+        "[path] via[1] = (0.1, -0.02, 0.1): expected a point other than via[0], the point before "
+        "it (segment 2 would have no length; remove one of the two or move it)",
+    ),
+    "a last via point equal to the end": (
+        "[path]\nvia = [[0.1, -0.02, 0.1]]\nend = [0.1, -0.02, 0.1]\n",
+        "[path] end = (0.1, -0.02, 0.1): expected a point other than via[0], the point before it "
+        "(segment 2 would have no length; remove one of the two or move it)",
+    ),
+    "an empty via": (
+        "[path]\nvia = []\n",
+        "[path] via = []: expected a list of points [[x, y, z], ...] in m (it is empty: leave the "
+        "key out for a single straight move)",
+    ),
+    "a single point for via": (
+        "[path]\nvia = [0.1, 0.0, 0.1]\n",
+        "[path] via = [0.1, 0.0, 0.1]: expected a list of points [[x, y, z], ...] in m (one point "
+        "is written [[x, y, z]], with two brackets)",
+    ),
+    "a via point of two numbers": (
+        "[path]\nvia = [[0.1, 0.0, 0.1], [0.1, 0.02]]\n",
+        "[path] via[1] = [0.1, 0.02]: expected a vector of 3 numbers [x, y, z] in m (it has 2)",
+    ),
+    "a via point in millimetres": (
+        "[path]\nvia = [[100, 0, 100]]\n",
+        "[path] via[0] = (100.0, 0.0, 100.0): expected metres, at most 10 m in size (lengths are "
+        "in metres, not millimetres: did you mean (0.1, 0, 0.1) m?)",
+    ),
+    "a negative dwell": (
+        "[path]\nvia = [[0.1, 0.0, 0.1]]\n[profile]\ndwell = -0.5\n",
+        "[profile] dwell = -0.5: expected a rest time of 0 s or more",
+    ),
+    "a dwell that is not a number": (
+        '[profile]\ndwell = "1 s"\n',
+        "[profile] dwell = '1 s': expected a number in s",
+    ),
 }
 
 

@@ -41,11 +41,17 @@ SENSIBLE = {
     "path": {
         "start": st.tuples(st.floats(0.06, 0.12), st.floats(-0.05, 0.05), st.floats(0.08, 0.16)),
         "end": st.tuples(st.floats(-0.05, 0.12), st.floats(-0.1, 0.1), st.floats(0.05, 0.2)),
+        "via": st.lists(
+            st.tuples(st.floats(0.04, 0.12), st.floats(-0.08, 0.08), st.floats(0.06, 0.18)),
+            min_size=1,
+            max_size=3,
+        ),
     },
     "profile": {
         "v_max": st.floats(0.005, 0.2),
         "a_max": st.floats(0.01, 1.0),
         "rate": st.floats(1.0, 50.0),
+        "dwell": st.floats(0.0, 1.0),
     },
 }
 JUNK = st.one_of(

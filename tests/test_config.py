@@ -228,3 +228,27 @@ def test_a_case_as_config_reads_back_as_the_same_case(tmp_path):
     )
     seed = rrp_pin.seed_case()
     assert parse_config(case_as_config(seed)) == seed
+
+
+def test_via_points_and_a_rest_make_a_task_that_reads_back():
+    text = (
+        "[path]\nvia = [[0.1, -0.02, 0.1], [0.08, 0.04, 0.14]]\nend = [0.06, 0.06, 0.1]\n"
+        "[profile]\ndwell = 0.5\n"
+    )
+    case = parse_config(tomllib.loads(text))
+    assert case.via_m == ((0.1, -0.02, 0.1), (0.08, 0.04, 0.14))
+    assert case.dwell_s == 0.5
+    task = case.task()
+    np.testing.assert_array_equal(
+        task.points_m,
+        [[0.125, 0.0, 0.125], [0.1, -0.02, 0.1], [0.08, 0.04, 0.14], [0.06, 0.06, 0.1]],
+    )
+    data = case_as_config(case, task)
+    assert data["path"] == {
+        "start": [0.125, 0.0, 0.125],
+        "end": [0.06, 0.06, 0.1],
+        "via": [[0.1, -0.02, 0.1], [0.08, 0.04, 0.14]],
+    }
+    assert data["profile"]["dwell"] == 0.5
+    assert parse_config(data) == dataclasses.replace(case, start_m=(0.125, 0.0, 0.125))
+    assert "path" not in case_as_config(rrp_pin.seed_case())  # no via = [], which is an error

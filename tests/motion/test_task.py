@@ -1,4 +1,4 @@
-"""Tasks of several moves against a profile derived here from first principles."""
+"""Tasks of several moves against a profile from first principles (tests/independent.py)."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from independent import task_reference
 
 from rrp_pin import InvalidValueError, Task, TrapezoidalProfile
 
@@ -19,45 +20,11 @@ POINTS = np.array(
 SHORT = np.array([[0.1, 0.0, 0.1], [0.1, 0.003, 0.1], [0.1, 0.003, 0.15]])  # a triangle first
 
 
-def _reference(points: np.ndarray, v: float, a: float, dwell: float):
-    """Phase times and a position function, from bang-coast-bang kinematics.
-
-    Each move accelerates at ``a`` for ``ta``, coasts at ``v_peak`` for ``tc`` and
-    brakes for ``ta``: ``ta = v/a`` and ``tc = (L - v^2/a)/v`` when the move is long enough
-    to reach ``v``, else ``ta = sqrt(L/a)`` and ``tc = 0``.
-    """
-    moves, start = [], 0.0
-    for p, q in itertools.pairwise(points):
-        length = float(np.linalg.norm(q - p))
-        ta = v / a if length >= v * v / a else math.sqrt(length / a)
-        tc = (length - a * ta * ta) / (a * ta)
-        moves.append((p, (q - p) / length, length, start, ta, tc))
-        start += 2 * ta + tc + dwell
-    total = start - dwell
-
-    def position(t: float) -> tuple[np.ndarray, int]:
-        for k, (p, u, length, t0, ta, tc) in enumerate(moves):
-            next_start = moves[k + 1][3] if k + 1 < len(moves) else math.inf
-            if t < next_start:  # a boundary belongs to the move that starts there
-                tau = min(max(t - t0, 0.0), 2 * ta + tc)
-                if tau <= ta:
-                    s = 0.5 * a * tau**2
-                elif tau <= ta + tc:
-                    s = 0.5 * a * ta**2 + a * ta * (tau - ta)
-                else:
-                    s = length - 0.5 * a * (2 * ta + tc - tau) ** 2
-                return p + s * u, k
-        raise AssertionError("unreachable")
-
-    switches = [t0 + x for _, _, _, t0, ta, tc in moves for x in (0, ta, ta + tc, 2 * ta + tc)]
-    return total, switches, position
-
-
 @pytest.mark.parametrize("dwell", [0.0, 0.5])
 @pytest.mark.parametrize("points", [POINTS, SHORT], ids=["trapezoids", "with-a-triangle"])
 def test_every_sample_is_on_the_first_principles_profile(points, dwell):
     task = Task.through(points, V, A, dwell_s=dwell)
-    total, switches, position = _reference(points, V, A, dwell)
+    total, switches, position = task_reference(points, V, A, dwell)
     assert task.duration_s == pytest.approx(total, abs=1e-12)
     np.testing.assert_allclose(task.switch_times_s, switches, atol=1e-12)
     t = task.sample_times(10.0)

@@ -27,11 +27,12 @@ def test_csv_round_trips_every_value_exactly(analysis, tmp_path):
     assert len(rows) == len(analysis.t_s) == 27
     for name, values in columns:
         read = [row[name] for row in rows]
-        if values.dtype.kind == "U":
-            assert read == list(values), name
+        if values.dtype.kind in "Ui":  # names, and the segment numbers as integers
+            assert read == [str(v) for v in values], name
         else:
             np.testing.assert_array_equal(np.array(read, dtype=float), values, err_msg=name)
     np.testing.assert_array_equal([float(r["total_s3_N"]) for r in rows], analysis.total[:, 2])
+    assert {r["segment"] for r in rows} == {"1"}
 
 
 def test_staging_creates_a_missing_folder(tmp_path):

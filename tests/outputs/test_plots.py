@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from independent import task_reference
 from PIL import Image
 
 import rrp_pin
@@ -176,3 +177,36 @@ def test_an_effort_that_is_zero_but_for_rounding_is_drawn_flat_at_zero(seed_arm)
         assert ax.get_ylim() == (-1.0, 1.0)
     loaded = make_figures(analysis)["gravity"].axes[0]
     assert loaded.get_ylim() != (-1.0, 1.0)
+
+
+def _marks(ax, kind: str) -> list[float]:
+    return sorted(
+        float(line.get_xdata()[0])
+        for line in ax.get_lines()
+        if (line.get_gid() or "").startswith(kind + "/")
+    )
+
+
+def test_a_task_marks_its_segments_rests_and_switch_times(task_analysis, tmp_path):
+    case = task_analysis.case
+    points = task_analysis.task.points_m
+    total, switches, _ = task_reference(points, case.v_max_mps, case.a_max_mps2, case.dwell_s)
+    starts, t1, t2, ends = (np.array(switches[k::4]) for k in range(4))
+    table = _table(task_analysis, tmp_path)
+    for figure in make_figures(task_analysis).values():
+        for ax in figure.axes:
+            np.testing.assert_allclose(_marks(ax, "switch"), np.sort([*t1, *t2]), atol=1e-12)
+            np.testing.assert_allclose(
+                _marks(ax, "boundary"), np.sort([*starts, *ends]), atol=1e-12
+            )
+            rests = sorted((p.get_x(), p.get_width()) for p in ax.patches)
+            np.testing.assert_allclose(rests, [(e, case.dwell_s) for e in ends[:-1]], atol=1e-12)
+            assert ax.get_xlim() == pytest.approx((0.0, total), abs=1e-12)
+        labels = [t.get_text() for t in figure.axes[0].texts]
+        assert labels == ["segment 1", "segment 2", "segment 3"]
+    lines = _lines(make_figures(task_analysis)["profile"])
+    x, y, _ = lines["profile/displacement/samples"]
+    np.testing.assert_allclose(y, 1e3 * table["path_s_m"], rtol=1e-15)
+    lengths = np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))
+    for end, length in zip(ends, lengths, strict=True):
+        assert y[np.flatnonzero(x == end)[0]] == pytest.approx(1e3 * length, abs=1e-9)

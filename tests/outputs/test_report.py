@@ -6,6 +6,7 @@ import re
 
 import numpy as np
 import pytest
+from independent import task_reference
 
 import rrp_pin
 from rrp_pin.outputs.plots import PLOT_FILES
@@ -130,3 +131,35 @@ def test_another_case_has_no_seed_comparison_and_its_own_values(seed_arm):
 def test_no_negative_zero_or_nan_is_printed(seed_report):
     assert not re.search(r"(?<![\d.])-0\.0+(?!\d*[1-9])\b", seed_report)
     assert "nan" not in seed_report.lower()
+
+
+def test_a_task_has_a_segment_table_from_first_principles(task_analysis):
+    report = report_markdown(task_analysis)
+    assert report.startswith(
+        "# Quasi-static holding efforts of the RRP arm along a task of 3 straight moves\n"
+    )
+    case, points = task_analysis.case, task_analysis.task.points_m
+    _, switches, _ = task_reference(points, case.v_max_mps, case.a_max_mps2, case.dwell_s)
+    (header, _, *rows) = _section_tables(report, "Segments")[0]
+    assert header[:5] == ["segment", "from (mm)", "to (mm)", "length (mm)", "start (s)"]
+    assert len(rows) == 3
+    for k, row in enumerate(rows):
+        start, t1, t2, end = switches[4 * k : 4 * k + 4]
+        length = 1e3 * float(np.linalg.norm(points[k + 1] - points[k]))
+        assert row[0] == str(k + 1)
+        assert row[1] == "(" + ", ".join(f"{1e3 * c:.6g}" for c in points[k]) + ")"
+        assert row[2] == "(" + ", ".join(f"{1e3 * c:.6g}" for c in points[k + 1]) + ")"
+        assert float(row[3]) == pytest.approx(length, rel=1e-6)
+        for cell, value in zip(row[4:9], (start, t1, t2, end, end - start), strict=True):
+            assert float(cell) == pytest.approx(value, abs=5e-5)
+        assert row[9:] == ["16", "trapezoidal"]
+    case_rows = {r[0]: r[1] for r in _section_tables(report, "Case")[0]}
+    assert case_rows["via point P1"] == "(100, -20, 100)"
+    assert case_rows["path end P3"] == "(60, 60, 100)"
+    assert case_rows["rest at each via point"] == "0.5"
+
+
+def test_a_single_move_has_a_one_row_segment_table(seed_report):
+    (_, _, *rows) = _section_tables(seed_report, "Segments")[0]
+    assert len(rows) == 1
+    assert rows[0][3:9] == ["31.25", "0.0000", "0.4267", "1.9531", "2.3798", "2.3798"]

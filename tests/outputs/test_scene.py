@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import html
+import itertools
 import os
 import re
 from pathlib import Path
@@ -159,3 +160,26 @@ def test_the_scene_object_shows_itself_inline_and_saves_the_page(seed, tmp_path)
     assert html.unescape(frame.group(1)) == scene.html
     path = scene.save(tmp_path / "scene.html")
     assert path.read_text(encoding="utf-8") == scene.html
+
+
+def test_a_task_is_drawn_as_its_polyline_and_played_whole(task_analysis):
+    commands = _commands(scene_html(task_analysis))
+    objects, transforms = _objects(commands), _transforms(commands)
+    points = task_analysis.task.points_m
+    for k in range(len(points)):
+        np.testing.assert_allclose(
+            transforms[f"/meshcat/path/point_{k}"][:3, 3], points[k], atol=1e-15
+        )
+    for k, (start, end) in enumerate(itertools.pairwise(points), 1):
+        tube = objects[f"/meshcat/path/tube_{k}"]["geometries"][0]
+        assert tube["height"] == pytest.approx(np.linalg.norm(end - start))
+        pose = transforms[f"/meshcat/path/tube_{k}"]
+        np.testing.assert_allclose(pose[:3, 3], 0.5 * (start + end), atol=1e-15)
+        direction = (end - start) / np.linalg.norm(end - start)
+        np.testing.assert_allclose(pose[:3, 1], direction, atol=1e-12)
+    clips, _ = _clips(commands)
+    times, tips = _track(clips["/meshcat/force"], ".position")
+    np.testing.assert_allclose(times[:-1], task_analysis.t_s * ANIMATION_FPS, rtol=1e-15)
+    np.testing.assert_allclose(tips[:-1], task_analysis.p_m, atol=1e-15)
+    for via in points[1:-1]:
+        assert np.min(np.linalg.norm(tips - via, axis=1)) == 0.0  # it stops at every via point

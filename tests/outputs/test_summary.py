@@ -6,6 +6,8 @@ import csv
 import json
 
 import numpy as np
+import pytest
+from independent import task_reference
 
 import rrp_pin
 from rrp_pin.config import parse_config
@@ -51,3 +53,26 @@ def test_the_case_is_the_seed_in_si_and_runs_again_to_the_same_table(seed_out):
 def test_effort_limits_are_the_urdfs(seed_out):
     limits = json.loads((seed_out / "summary.json").read_text())["effort_limits"]
     assert limits == {"theta1": 20.0, "theta2": 20.0, "s3": 100.0}
+
+
+def test_a_tasks_summary_gives_its_segments_and_runs_again(task_out):
+    summary = json.loads((task_out / "summary.json").read_text())
+    case = summary["case"]
+    assert case["path"]["via"] == [[0.1, -0.02, 0.1], [0.08, 0.04, 0.14]]
+    assert case["profile"]["dwell"] == 0.5
+    points = np.array([case["path"]["start"], *case["path"]["via"], case["path"]["end"]])
+    total, switches, _ = task_reference(points, 0.016, 0.0375, 0.5)
+    task = summary["task"]
+    assert task["duration_s"] == pytest.approx(total, abs=1e-12)
+    assert (task["dwell_s"], len(task["segments"])) == (0.5, 3)
+    for k, segment in enumerate(task["segments"]):
+        assert segment["number"] == k + 1
+        assert (segment["from_m"], segment["to_m"]) == (points[k].tolist(), points[k + 1].tolist())
+        assert segment["length_m"] == pytest.approx(np.linalg.norm(points[k + 1] - points[k]))
+        times = [segment[key] for key in ("start_s", "t1_s", "t2_s", "end_s")]
+        np.testing.assert_allclose(times, switches[4 * k : 4 * k + 4], atol=1e-12)
+    table = _table(task_out)
+    assert set(table["segment"]) == {1.0, 2.0, 3.0}
+    again = rrp_pin.analyze(parse_config(case)).to_dataframe()
+    for name, values in table.items():
+        np.testing.assert_allclose(again[name], values, rtol=0, atol=1e-15, err_msg=name)
