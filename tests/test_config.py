@@ -252,3 +252,11 @@ def test_via_points_and_a_rest_make_a_task_that_reads_back():
     assert data["profile"]["dwell"] == 0.5
     assert parse_config(data) == dataclasses.replace(case, start_m=(0.125, 0.0, 0.125))
     assert "path" not in case_as_config(rrp_pin.seed_case())  # no via = [], which is an error
+
+
+def test_readme_task_config_is_the_example_task():
+    root = Path(__file__).resolve().parents[1]
+    block = (root / "README.md").read_text(encoding="utf-8").split("```toml\n")[2]
+    example = load_config(root / "docs" / "examples" / "task.toml")
+    assert parse_config(tomllib.loads(block.split("```", 1)[0]), "README.md") == example
+    assert (len(example.via_m), example.dwell_s) == (2, 0.5)
