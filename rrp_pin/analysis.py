@@ -107,7 +107,7 @@ def _analyze_robot(case: Case, robot: Arm | Robot | None) -> Analysis:
     task = case.task(home_tip_m=robot.fk(robot.q_start))
     t = task.sample_times(case.rate_hz)
     p = task.point(t)
-    q = track_points(robot.model, robot.tip_frame_id, p, robot.q_start, t)
+    q = track_points(robot, p, robot.q_start, t)
     return _samples(case, robot, task, t, q, p, ())
 
 
@@ -135,6 +135,14 @@ def _samples(
         q=q,
         p_m=p,
         gravity=arm.gravity_torques(q, case.gravity_world).reshape(q.shape),
-        force=arm.force_torques(q, case.force_world).reshape(q.shape),
+        force=_tip_load(arm, q, case),
         warnings=warnings,
     )
+
+
+def _tip_load(arm: Arm | Robot, q: Array, case: Case) -> Array:
+    """Holding efforts against the tip load: ``-J^T [F; M]`` [N·m or N]."""
+    force = arm.force_torques(q, case.force_world).reshape(q.shape)
+    if any(case.moment_world):
+        force = force + arm.moment_torques(q, case.moment_world).reshape(q.shape)
+    return force

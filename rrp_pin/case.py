@@ -41,6 +41,9 @@ class Case:
         Force [N] applied to the arm at the tip, world axes.
     gravity_world
         Gravity acceleration [m/s^2], world axes.
+    moment_world
+        Moment [N·m] applied to the arm's tip link, world axes (with the force, a wrench
+        at the tip).
     start_m
         Path start [m]; ``None`` is the arm's home tip position.
     end_m
@@ -62,6 +65,7 @@ class Case:
     arm: ArmParams | RobotSpec = field(default_factory=ArmParams)
     force_world: Vector = (15.0, -20.0, 15.0)
     gravity_world: Vector = (0.0, 0.0, -9.81)
+    moment_world: Vector = (0.0, 0.0, 0.0)
     start_m: Vector | None = None
     end_m: Vector | None = None
     via_m: tuple[Vector, ...] = ()
@@ -74,6 +78,7 @@ class Case:
     def __post_init__(self) -> None:
         object.__setattr__(self, "force_world", _vector("force", self.force_world))
         object.__setattr__(self, "gravity_world", _vector("gravity", self.gravity_world))
+        object.__setattr__(self, "moment_world", _vector("moment", self.moment_world))
         for name in ("start_m", "end_m"):
             value = getattr(self, name)
             if value is not None:

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import difflib
 import tomllib
-from dataclasses import dataclass
 from pathlib import Path
 
 from rrp_pin.case import Case
@@ -17,74 +16,10 @@ from rrp_pin.errors import ConfigError, InvalidValueError
 from rrp_pin.model.params import ArmParams
 from rrp_pin.model.robot import RobotSpec
 from rrp_pin.motion.task import Task
+from rrp_pin.schema import SCHEMA, KeySpec
 
 __all__ = ["SCHEMA", "KeySpec", "case_as_config", "load_config", "parse_config"]
 
-
-@dataclass(frozen=True)
-class KeySpec:
-    """One config key: its kind, unit and what it means.
-
-    Attributes
-    ----------
-    kind
-        ``"number"``, ``"vector"`` (three numbers), ``"string"``, ``"numbers"`` or
-        ``"strings"`` (lists of any length), ``"points"`` (a non-empty list of vectors).
-    unit
-        SI unit of the value.
-    field
-        The :class:`~rrp_pin.case.Case` (or :class:`~rrp_pin.model.ArmParams`) field
-        it fills.
-    doc
-        One-line meaning.
-    """
-
-    kind: str
-    unit: str
-    field: str
-    doc: str
-
-
-SCHEMA: dict[str, dict[str, KeySpec]] = {
-    "arm": {
-        "d1": KeySpec("number", "m", "d1", "height of R2 above the base point O"),
-        "s3_max": KeySpec("number", "m", "s3_max", "upper end of the stroke, length of link 3"),
-        "a2": KeySpec("number", "m", "a2", "length of link 2, lower end of the stroke"),
-        "m1": KeySpec("number", "kg", "m1", "mass of link 1"),
-        "m2": KeySpec("number", "kg", "m2", "mass of link 2"),
-        "m3": KeySpec("number", "kg", "m3", "mass of link 3"),
-    },
-    "load": {
-        "force": KeySpec("vector", "N", "force_world", "force on the arm at the tip, world axes"),
-        "gravity": KeySpec("vector", "m/s^2", "gravity_world", "gravity acceleration, world axes"),
-    },
-    "path": {
-        "start": KeySpec("vector", "m", "start_m", "path start; default: the home tip position"),
-        "end": KeySpec("vector", "m", "end_m", "path end; default: start + the seed's move"),
-        "via": KeySpec("points", "m", "via_m", "points between start and end, a stop at each"),
-    },
-    "profile": {
-        "v_max": KeySpec("number", "m/s", "v_max_mps", "speed limit of the tip"),
-        "a_max": KeySpec("number", "m/s^2", "a_max_mps2", "acceleration limit of the tip"),
-        "rate": KeySpec("number", "Hz", "rate_hz", "sampling rate"),
-        "dwell": KeySpec("number", "s", "dwell_s", "rest at each via point (default 0)"),
-    },
-    "robot": {
-        "urdf": KeySpec("string", "", "urdf", "path of a URDF file (relative to the config)"),
-        "example_robot_data": KeySpec(
-            "string", "", "example_robot_data", "name of a robot of example-robot-data"
-        ),
-        "tip_frame": KeySpec("string", "", "tip_frame", "the frame that follows the path"),
-        "q_start": KeySpec("numbers", "rad or m", "q_start", "start configuration, every joint"),
-        "locked_joints": KeySpec("strings", "", "locked_joints", "joints held at q_start"),
-    },
-    "limits": {
-        "effort": KeySpec(
-            "numbers", "N·m or N", "effort_limits", "effort limit per joint; default: URDF"
-        ),
-    },
-}
-"""Every table and key a config may hold."""
 
 _ERROR_NAMES = {key: f"[{table}] {key}" for table, keys in SCHEMA.items() for key in keys}
 """Config name of each value name the case's own checks use."""
@@ -152,10 +87,19 @@ def _check_vector(name: str, spec: KeySpec, value: object) -> tuple[float, ...]:
 
 
 def _robot_paths(values: dict[str, object], source: str) -> dict[str, object]:
-    """A relative ``urdf`` path is relative to the config file's folder."""
+    """Relative ``urdf`` and ``package_dirs`` paths are relative to the config's folder."""
+    if source == "config":
+        return values
+
+    def relative(path: str) -> str:
+        return path if Path(path).is_absolute() else str(Path(source).parent / path)
+
     urdf = values.get("urdf")
-    if isinstance(urdf, str) and not Path(urdf).is_absolute() and source != "config":
-        values = {**values, "urdf": str(Path(source).parent / urdf)}
+    if isinstance(urdf, str):
+        values = {**values, "urdf": relative(urdf)}
+    dirs = values.get("package_dirs")
+    if isinstance(dirs, tuple):
+        values = {**values, "package_dirs": tuple(relative(d) for d in dirs)}
     return values
 
 
@@ -277,6 +221,8 @@ def case_as_config(case: Case, task: Task | None = None) -> dict[str, dict[str, 
                 value = task.points_m[0 if spec.field == "start_m" else -1].tolist()
             if key == "urdf" and value is not None:
                 value = str(Path(value).resolve())  # the config may be read from elsewhere
+            if key == "package_dirs":
+                value = [str(Path(d).resolve()) for d in value] or None
             if key == "via":
                 value = [list(point) for point in value] or None
             if value is not None:

@@ -14,7 +14,13 @@ PACKAGE = Path(rrp_pin.__file__).parent
 
 # Stages from the first to the last; a module may import from its own stage and earlier ones.
 FOUNDATION = ("rrp_pin.errors", "rrp_pin._validate", "rrp_pin._markdown", "rrp_pin.stopwatch")
-ANALYSIS = ("rrp_pin.case", "rrp_pin.config", "rrp_pin.analysis", "rrp_pin.result")
+ANALYSIS = (
+    "rrp_pin.schema",
+    "rrp_pin.case",
+    "rrp_pin.config",
+    "rrp_pin.analysis",
+    "rrp_pin.result",
+)
 STAGES = (
     ("foundation", FOUNDATION),
     ("model", ("rrp_pin.model",)),

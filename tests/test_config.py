@@ -36,7 +36,7 @@ def test_seed_move_direction():
 def test_every_key_reaches_the_case():
     data = {
         "arm": {"d1": 0.2, "s3_max": 0.3, "a2": 0.05, "m1": 1, "m2": 2, "m3": 4},
-        "load": {"force": [1, 2, 3], "gravity": [0, 0, -1.62]},
+        "load": {"force": [1, 2, 3], "gravity": [0, 0, -1.62], "moment": [0.5, 0, -1]},
         "path": {"start": [0.2, 0.1, 0.2], "end": [0.1, 0.2, 0.25], "via": [[0.2, 0.2, 0.2]]},
         "profile": {"v_max": 0.1, "a_max": 0.2, "rate": 50, "dwell": 0.25},
         "limits": {"effort": [10, 20, 30]},
@@ -45,12 +45,13 @@ def test_every_key_reaches_the_case():
     assert case.arm == ArmParams(0.2, 0.3, 0.05, 1.0, 2.0, 4.0)
     assert case.force_world == (1.0, 2.0, 3.0)
     assert case.gravity_world == (0.0, 0.0, -1.62)
+    assert case.moment_world == (0.5, 0.0, -1.0)
     assert case.start_m == (0.2, 0.1, 0.2)
     assert case.end_m == (0.1, 0.2, 0.25)
     assert case.via_m == ((0.2, 0.2, 0.2),)
     assert (case.v_max_mps, case.a_max_mps2, case.rate_hz, case.dwell_s) == (0.1, 0.2, 50.0, 0.25)
     assert case.effort_limits == (10.0, 20.0, 30.0)
-    assert sum(len(keys) for keys in SCHEMA.values()) == 21  # with [robot]: its own test
+    assert sum(len(keys) for keys in SCHEMA.values()) == 24  # with [robot]: its own test
 
 
 def test_start_defaults_to_the_configured_home_and_end_to_the_seed_move():
@@ -174,12 +175,18 @@ def test_robot_table_makes_a_robot_case(tmp_path):
             "tip_frame": "tip",
             "q_start": [0.1],
             "locked_joints": [],
+            "tip_offset": [0.0, 0.0, 0.05],
+            "package_dirs": ["meshes", "/opt/ros/share"],
         },
         "limits": {"effort": [5]},
     }
     case = parse_config(data, str(tmp_path / "case.toml"))
     assert case.arm == rrp_pin.RobotSpec(
-        urdf=str(tmp_path / "arms" / "one.urdf"), tip_frame="tip", q_start=(0.1,)
+        urdf=str(tmp_path / "arms" / "one.urdf"),
+        tip_frame="tip",
+        q_start=(0.1,),
+        tip_offset=(0.0, 0.0, 0.05),
+        package_dirs=(str(tmp_path / "meshes"), "/opt/ros/share"),
     )
     assert case.effort_limits == (5.0,)
 

@@ -1,10 +1,12 @@
 """The efforts API shared by the RRP arm and other robots: FK, holding efforts, Jacobians.
 
-Each method takes one configuration of shape ``(nq,)`` or a batch ``(N, nq)`` and returns
-the same leading shape. From :data:`rrp_pin.model.statics.BATCH_MIN` configurations on, gravity
-and a constant tip force go through Pinocchio's threaded batch RNEA
-(:class:`rrp_pin.model.statics.BatchStatics`); fewer go through a plain loop, which is cheaper
-for them.
+Each method takes one configuration of shape ``(n,)`` or a batch ``(N, n)`` in joint
+coordinates (one angle [rad] or length [m] per driven joint, see
+:mod:`rrp_pin.model.coordinates`) and returns the same leading shape. From
+:data:`rrp_pin.model.statics.BATCH_MIN` configurations on, gravity and a constant tip
+force go through Pinocchio's threaded batch RNEA
+(:class:`rrp_pin.model.statics.BatchStatics`); fewer go through a plain loop, which is
+cheaper for them.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 from rrp_pin._validate import as_batch, as_vector, restore_shape
 from rrp_pin.errors import InvalidValueError
 from rrp_pin.model import statics
+from rrp_pin.model.coordinates import JointCoordinates
 
 if TYPE_CHECKING:
     import pinocchio
@@ -30,12 +33,18 @@ Array = NDArray[np.float64]
 
 
 class Efforts:
-    """Mixin: needs ``model`` (``pinocchio.Model``), ``_data`` and ``_tip_id`` attributes."""
+    """Mixin: needs ``model`` (``pinocchio.Model``), ``_data``, ``_tip_id`` and ``coordinates``."""
 
     model: pinocchio.Model
+    coordinates: JointCoordinates
     _data: pinocchio.Data
     _tip_id: int
     _batch: statics.BatchStatics | None = None
+
+    def _configurations(self, q: ArrayLike) -> tuple[Array, bool]:
+        """Pinocchio configurations ``(N, nq)`` for joint coordinates, and if one was given."""
+        xs, single = as_batch("q", q, self.coordinates.size)
+        return self.coordinates.to_q(xs), single
 
     def _batch_statics(self) -> statics.BatchStatics:
         if self._batch is None:
@@ -48,9 +57,9 @@ class Efforts:
         Parameters
         ----------
         q
-            Joint values [rad or m], shape ``(nq,)`` or ``(N, nq)``.
+            Joint values [rad or m], shape ``(n,)`` or ``(N, n)``.
         """
-        qs, single = as_batch("q", q, self.model.nq)
+        qs, single = self._configurations(q)
         out = statics.frame_positions(self.model, self._data, self._tip_id, qs)
         return restore_shape(out, single)
 
@@ -60,11 +69,11 @@ class Efforts:
         Parameters
         ----------
         q
-            Configurations, shape ``(nq,)`` or ``(N, nq)``.
+            Configurations, shape ``(n,)`` or ``(N, n)``.
         gravity
             Gravity acceleration [m/s^2], world axes.
         """
-        qs, single = as_batch("q", q, self.model.nq)
+        qs, single = self._configurations(q)
         g = as_vector("gravity", gravity)
         if len(qs) >= statics.BATCH_MIN:
             out = self._batch_statics().gravity_torques(qs, g)
@@ -78,25 +87,49 @@ class Efforts:
         Parameters
         ----------
         q
-            Configurations, shape ``(nq,)`` or ``(N, nq)``.
+            Configurations, shape ``(n,)`` or ``(N, n)``.
         force
             Force [N] applied to the arm at the tip point, world axes; shape ``(3,)``
             (the same force for every configuration) or ``(N, 3)``.
         """
-        qs, single = as_batch("q", q, self.model.nq)
-        forces, one_force = as_batch("force", force)
-        if forces.shape[0] not in (1, qs.shape[0]):
-            raise InvalidValueError(
-                "force",
-                f"array of shape {forces.shape}",
-                f"shape (3,) or ({len(qs)}, 3) to match q",
-            )
-        if one_force and len(qs) >= statics.BATCH_MIN:
-            out = self._batch_statics().force_torques(qs, forces[0])
+        qs, single = self._configurations(q)
+        forces = self._per_configuration("force", force, len(qs))
+        if forces is None and len(qs) >= statics.BATCH_MIN:
+            out = self._batch_statics().force_torques(qs, as_vector("force", force))
         else:
-            each = np.broadcast_to(forces, (len(qs), 3))
+            each = np.broadcast_to(as_batch("force", force)[0], (len(qs), 3))
             out = statics.force_torques(self.model, self._data, self._tip_id, qs, each)
         return restore_shape(out, single)
+
+    def moment_torques(self, q: ArrayLike, moment: ArrayLike) -> Array:
+        """Holding efforts against a moment on the tip's link, ``-J_w(q)^T M`` [N·m or N].
+
+        ``J_w`` is the angular part of the tip frame's Jacobian (``LOCAL_WORLD_ALIGNED``:
+        world axes). Together with :meth:`force_torques`, ``-J^T [F; M]`` for a wrench.
+
+        Parameters
+        ----------
+        q
+            Configurations, shape ``(n,)`` or ``(N, n)``.
+        moment
+            Moment [N·m] applied to the arm's tip link, world axes; shape ``(3,)`` or
+            ``(N, 3)``.
+        """
+        qs, single = self._configurations(q)
+        self._per_configuration("moment", moment, len(qs))
+        each = np.broadcast_to(as_batch("moment", moment)[0], (len(qs), 3))
+        out = statics.moment_torques(self.model, self._data, self._tip_id, qs, each)
+        return restore_shape(out, single)
+
+    @staticmethod
+    def _per_configuration(name: str, value: ArrayLike, count: int) -> Array | None:
+        """The rows of a ``(N, 3)`` load, or None for one load of shape ``(3,)``."""
+        values, one = as_batch(name, value)
+        if values.shape[0] not in (1, count):
+            raise InvalidValueError(
+                name, f"array of shape {values.shape}", f"shape (3,) or ({count}, 3) to match q"
+            )
+        return None if one else values
 
     def tip_jacobian(self, q: ArrayLike) -> Array:
         """Linear Jacobian of the tip point, ``LOCAL_WORLD_ALIGNED`` (world axes).
@@ -104,13 +137,13 @@ class Efforts:
         Parameters
         ----------
         q
-            Configurations, shape ``(nq,)`` or ``(N, nq)``.
+            Configurations, shape ``(n,)`` or ``(N, n)``.
 
         Returns
         -------
         numpy.ndarray
-            Shape ``(3, nv)`` or ``(N, 3, nv)``: ``dp/dq`` [m/rad, m/m].
+            Shape ``(3, n)`` or ``(N, 3, n)``: ``dp/dq`` [m/rad, m/m].
         """
-        qs, single = as_batch("q", q, self.model.nq)
+        qs, single = self._configurations(q)
         jacobians = statics.tip_jacobians(self.model, self._data, self._tip_id, qs)
         return jacobians[0] if single else jacobians

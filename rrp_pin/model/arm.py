@@ -19,6 +19,7 @@ from rrp_pin._validate import as_batch, restore_shape
 from rrp_pin.errors import InvalidValueError, ModelBuildError
 from rrp_pin.model import kinematics, reach
 from rrp_pin.model._efforts import STANDARD_GRAVITY, Efforts
+from rrp_pin.model.coordinates import JointCoordinates
 from rrp_pin.model.params import ArmParams
 from rrp_pin.model.xacro import render_urdf
 
@@ -55,6 +56,7 @@ class Arm(Efforts):
     params: ArmParams
     urdf: str
     model: pinocchio.Model = field(repr=False)
+    coordinates: JointCoordinates = field(init=False, repr=False)
     _data: pinocchio.Data = field(init=False, repr=False)
     _tip_id: int = field(init=False, repr=False)
 
@@ -64,6 +66,7 @@ class Arm(Efforts):
             raise ModelBuildError("URDF", f"joints {names}, expected {JOINT_NAMES}")
         if not self.model.existFrame(TIP_FRAME):
             raise ModelBuildError("URDF", f"no frame named {TIP_FRAME!r}")
+        self.coordinates = JointCoordinates.of(self.model, "URDF")
         self._data = self.model.createData()
         self._tip_id = self.model.getFrameId(TIP_FRAME)
 
@@ -117,6 +120,10 @@ class Arm(Efforts):
         import pinocchio as pin
 
         return pin.buildGeomFromUrdfString(self.model, self.urdf, pin.GeometryType.VISUAL)
+
+    def visuals(self) -> tuple[pinocchio.GeometryModel, tuple[str, ...]]:
+        """The visual geometry and notes on what is missing (none: primitives only)."""
+        return self.visual_model(), ()
 
 
 def build_arm(**params: float) -> Arm:

@@ -1,10 +1,13 @@
 """Any serial arm from a URDF: its Pinocchio model (locked joints removed) and its statics.
 
 The same methods as :class:`rrp_pin.model.arm.Arm`: ``fk``, ``gravity_torques``,
-``force_torques``, ``tip_jacobian``, ``visual_model``, each for one configuration or a
-batch, efforts in the holding convention of :mod:`rrp_pin.model.statics`. Joints must be
-revolute or prismatic (one coordinate each); locked joints are held at their ``q_start``
-value through ``pinocchio.buildReducedModel``.
+``force_torques``, ``moment_torques``, ``tip_jacobian``, ``visual_model``, each for one
+configuration or a batch in joint coordinates (:mod:`rrp_pin.model.coordinates`: one
+angle or length per driven joint; continuous joints by their angle, mimic joints
+following their leaders), efforts in the holding convention of
+:mod:`rrp_pin.model.statics`. The URDF's numbers are checked first
+(:mod:`rrp_pin.model.urdf_check`); locked joints are held at their ``q_start`` value
+through ``pinocchio.buildReducedModel``.
 """
 
 from __future__ import annotations
@@ -18,60 +21,23 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rrp_pin.errors import InvalidValueError, ModelBuildError
+from rrp_pin.model import native_output, robot_start
 from rrp_pin.model._efforts import Efforts
-from rrp_pin.model.robot_source import resolve_example_robot
+from rrp_pin.model.coordinates import JointCoordinates
+from rrp_pin.model.robot_source import mesh_dirs, resolve_example_robot
+from rrp_pin.model.robot_spec import RobotSpec
+from rrp_pin.model.urdf_check import chain_summary, check_urdf
+from rrp_pin.model.visuals import visual_geometry
 
 if TYPE_CHECKING:
     import pinocchio
 
-__all__ = ["Robot", "RobotSpec", "load_robot"]
+__all__ = ["TIP_OFFSET_FRAME", "Robot", "RobotSpec", "load_robot"]
 
 Array = NDArray[np.float64]
 
-
-@dataclass(frozen=True)
-class RobotSpec:
-    """Which robot, which frame follows the path, where it starts, what is locked.
-
-    Attributes
-    ----------
-    urdf
-        Path of a URDF file; or ``None`` with ``example_robot_data`` set.
-    example_robot_data
-        Name of a robot shipped by example-robot-data (``"ur5"``, ``"panda"``).
-    tip_frame
-        The frame whose origin follows the path.
-    q_start
-        Start configuration of every joint of the URDF, in the model's order [rad or m];
-        ``None`` is the neutral configuration (clipped to the limits).
-    locked_joints
-        Joints held at their ``q_start`` value.
-    """
-
-    urdf: str | None = None
-    example_robot_data: str | None = None
-    tip_frame: str = "tool0"
-    q_start: tuple[float, ...] | None = None
-    locked_joints: tuple[str, ...] = ()
-
-    def __post_init__(self) -> None:
-        if (self.urdf is None) == (self.example_robot_data is None):
-            given = [k for k in ("urdf", "example_robot_data") if getattr(self, k) is not None]
-            raise InvalidValueError(
-                "[robot] urdf or example_robot_data",
-                f"{' and '.join(given) or 'neither'} given",
-                "exactly one of the two keys",
-                'e.g. example_robot_data = "ur5", or urdf = "path/to/robot.urdf"',
-            )
-
-    @property
-    def name(self) -> str:
-        """The robot's name for reports: the example-robot-data name or the file name."""
-        return self.example_robot_data or Path(self.urdf or "").name
-
-
-def _is_prismatic(joint: pinocchio.JointModel) -> bool:
-    return joint.shortname().startswith(("JointModelP", "JointModelPrismatic"))
+TIP_OFFSET_FRAME = "rrp_pin_tip"
+"""Name of the frame added at ``tip_offset`` in the tip frame."""
 
 
 @dataclass(eq=False)
@@ -89,11 +55,13 @@ class Robot(Efforts):
     package_dirs
         Where ``package://`` mesh paths are looked up.
     full_model
-        The model of every joint of the URDF.
+        The model of every joint of the URDF (mimic joints follow their leaders).
     model
         The model without the locked joints: the one analysed.
     q_start
-        Start configuration of ``model`` [rad or m].
+        Start configuration of ``model``'s driven joints [rad or m].
+    tip_frame
+        The frame that follows the path (``spec.tip_frame``, or the one chosen).
     """
 
     spec: RobotSpec
@@ -103,28 +71,38 @@ class Robot(Efforts):
     full_model: pinocchio.Model = field(repr=False)
     model: pinocchio.Model = field(repr=False)
     q_start: Array
+    tip_frame: str
     _q_full: Array = field(repr=False)
+    _locked_names: tuple[str, ...] = field(repr=False)
+    coordinates: JointCoordinates = field(init=False, repr=False)
     _data: pinocchio.Data = field(init=False, repr=False)
     _tip_id: int = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        self.coordinates = JointCoordinates.of(self.model, str(self.urdf_path))
         self._data = self.model.createData()
-        self._tip_id = self.model.getFrameId(self.spec.tip_frame)
+        frame = TIP_OFFSET_FRAME if self.spec.tip_offset is not None else self.tip_frame
+        self._tip_id = self.model.getFrameId(frame)
 
     @property
     def joint_names(self) -> tuple[str, ...]:
-        """Names of the analysed (unlocked) joints, in the order of ``q``."""
-        return tuple(self.model.names[1:])
+        """Names of the analysed (unlocked, driven) joints, in the order of ``q``."""
+        return self.coordinates.names
 
     @property
     def prismatic(self) -> tuple[bool, ...]:
         """For each analysed joint, whether it is prismatic."""
-        return tuple(_is_prismatic(j) for j in self.model.joints[1:])
+        return self.coordinates.prismatic
 
     @property
     def tip_frame_id(self) -> int:
-        """Pinocchio frame index of the tip frame in :attr:`model`."""
+        """Pinocchio frame index of the tip point's frame in :attr:`model`."""
         return self._tip_id
+
+    @property
+    def bounds(self) -> tuple[Array, Array]:
+        """Lower and upper position limits of each joint coordinate [rad or m]."""
+        return self.coordinates.bounds(self.model)
 
     @property
     def urdf_filename(self) -> str:
@@ -137,77 +115,130 @@ class Robot(Efforts):
         return re.sub(r"[^A-Za-z0-9._-]", "_", name).lstrip(".") + ".urdf"
 
     def visual_model(self) -> pinocchio.GeometryModel:
-        """The URDF's visual geometry (meshes loaded), reduced like :attr:`model`."""
-        import coal
+        """The URDF's visual geometry, reduced like :attr:`model` (see :meth:`visuals`)."""
+        return self.visuals()[0]
+
+    def visuals(self) -> tuple[pinocchio.GeometryModel, tuple[str, ...]]:
+        """The visual geometry and a note for each mesh that could not be found.
+
+        A mesh file that is not found is left out (its link is drawn without it).
+        """
         import pinocchio as pin
 
-        dirs = [str(d) for d in self.package_dirs]
-        visuals = pin.buildGeomFromUrdf(
-            self.full_model, str(self.urdf_path), pin.GeometryType.VISUAL, package_dirs=dirs
+        visuals, notes = visual_geometry(
+            self.full_model, self.urdf, self.urdf_path, self.package_dirs
         )
-        for visual in visuals.geometryObjects:
-            if visual.meshPath and isinstance(visual.geometry, coal.BVHModelBase):
-                # Draw the triangles assimp loaded (scale applied), not the file: three.js
-                # misplaces the sub-meshes of some COLLADA files (UR5's, seen here).
-                visual.meshPath = ""
-                visual.meshScale = np.ones(3)
-        locked = [self.full_model.getJointId(n) for n in self.spec.locked_joints]
+        locked = [self.full_model.getJointId(n) for n in self._locked_names]
+        if not locked:
+            return visuals, notes
         _, (reduced,) = pin.buildReducedModel(self.full_model, [visuals], locked, self._q_full)
-        return reduced
+        return reduced, notes
 
 
-def _start(model: pinocchio.Model, q_start: tuple[float, ...] | None) -> Array:
+def _read(spec: RobotSpec) -> tuple[Path, str, list[Path], robot_start.Posture | None]:
+    """The URDF file, its text, the package directories and an SRDF posture (if any)."""
+    dirs = [Path(d) for d in spec.package_dirs]
+    posture = None
+    if spec.example_robot_data is not None:
+        robot, share = resolve_example_robot(spec.example_robot_data)
+        path, dirs = robot.urdf, [*dirs, *share]
+        if robot.srdf is not None and robot.posture is not None:
+            posture = robot_start.Posture(robot.srdf, robot.posture)
+    else:
+        path = Path(spec.urdf or "")
+        dirs += [path.resolve().parent, *path.resolve().parents, *mesh_dirs()]
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise ModelBuildError(str(path), str(error)) from None
+    return path, text, dirs, posture
+
+
+def _build(text: str, source: str) -> pinocchio.Model:
     import pinocchio as pin
 
-    if q_start is None:
-        neutral = pin.neutral(model)
-        return np.clip(neutral, model.lowerPositionLimit, model.upperPositionLimit)
-    q = np.asarray(q_start, dtype=float)
-    if q.shape != (model.nq,):
-        names = ", ".join(model.names[1:])
-        raise InvalidValueError(
-            "[robot] q_start", list(q_start), f"{model.nq} values, one per joint ({names})"
-        )
-    return q
+    with native_output.captured() as printed:
+        try:
+            return pin.buildModelFromXML(text, mimic=True)
+        except (ValueError, RuntimeError) as error:
+            failure = str(error).strip().splitlines()[0] if str(error).strip() else "failed"
+    detail = printed.first_error()
+    raise ModelBuildError(source, f"{detail} ({failure})" if detail else failure)
+
+
+def _add_tip_offset(model: pinocchio.Model, frame_name: str, offset: tuple[float, ...]) -> None:
+    import pinocchio as pin
+
+    parent = model.frames[model.getFrameId(frame_name)]
+    placement = parent.placement * pin.SE3(np.eye(3), np.array(offset))
+    frame = pin.Frame(
+        TIP_OFFSET_FRAME,
+        parent.parentJoint,
+        model.getFrameId(frame_name),
+        placement,
+        pin.FrameType.OP_FRAME,
+    )
+    model.addFrame(frame)
+
+
+def _locked(
+    names: tuple[str, ...],
+    coordinates: JointCoordinates,
+    mimic: dict[str, tuple[str, float, float]],
+) -> list[str]:
+    """The joints to lock: those named, and the mimic joints of every locked leader.
+
+    A mimic joint may be named when its leader is too (Pinocchio locks the two together).
+    """
+    out = []
+    for name in names:
+        if name in mimic:
+            leader = mimic[name][0]
+            if leader not in names:
+                raise InvalidValueError(
+                    "[robot] locked_joints",
+                    name,
+                    f"a driven joint: {name} mimics {leader}, lock {leader} instead",
+                )
+        elif name in coordinates.names:
+            out.append(name)
+        else:
+            raise InvalidValueError(
+                "[robot] locked_joints", name, "a joint of " + ", ".join(coordinates.names)
+            )
+    return out + [m for m, (leader, *_) in mimic.items() if leader in out]
 
 
 def load_robot(spec: RobotSpec) -> Robot:
-    """Load the URDF of ``spec`` into Pinocchio and lock its ``locked_joints``.
+    """Check and load the URDF of ``spec`` into Pinocchio and lock its ``locked_joints``.
 
     Raises
     ------
     ModelBuildError
-        If the file cannot be read or parsed, or has joints rrp-pin does not handle.
+        If the file cannot be read, is not valid XML, has a bad number (negative mass,
+        NaN origin, ...), or a joint rrp-pin does not handle (floating, planar); the
+        message names the element and, for urdfdom's own errors, its detail.
     InvalidValueError
         For an unknown robot, tip frame or locked joint, or a ``q_start`` of the wrong size.
     """
     import pinocchio as pin
 
-    if spec.example_robot_data is not None:
-        path, package_dirs = resolve_example_robot(spec.example_robot_data)
-    else:
-        path, package_dirs = Path(spec.urdf or ""), [Path(spec.urdf or "").resolve().parent]
-    try:
-        text = path.read_text(encoding="utf-8")
-        full = pin.buildModelFromXML(text)
-    except (OSError, UnicodeDecodeError, ValueError, RuntimeError) as error:
-        raise ModelBuildError(str(path), str(error)) from None
-    odd = [
-        n for n, j in zip(full.names[1:], full.joints[1:], strict=True) if j.nq != 1 or j.nv != 1
-    ]
-    if odd:
-        raise ModelBuildError(str(path), f"joint {odd[0]} is not revolute or prismatic")
-    unknown = [n for n in spec.locked_joints if not full.existJointName(n)]
-    if unknown:
-        raise InvalidValueError(
-            "[robot] locked_joints", unknown[0], "a joint of " + ", ".join(full.names[1:])
-        )
-    if not full.existFrame(spec.tip_frame):
+    path, text, dirs, posture = _read(spec)
+    root = check_urdf(text, str(path))
+    full = _build(text, str(path))
+    coordinates = JointCoordinates.of(full, str(path))
+    locked_names = _locked(spec.locked_joints, coordinates, robot_start.mimic_rules(root))
+    tip = spec.tip_frame or chain_summary(root).tip
+    if not full.existFrame(tip):
         frames = sorted({f.name for f in full.frames if f.type == pin.FrameType.BODY})
-        raise InvalidValueError("[robot] tip_frame", spec.tip_frame, "a link: " + ", ".join(frames))
-    q_full = _start(full, spec.q_start)
-    locked = [full.getJointId(n) for n in spec.locked_joints]
+        raise InvalidValueError("[robot] tip_frame", tip, "a link: " + ", ".join(frames))
+    if spec.tip_offset is not None:
+        _add_tip_offset(full, tip, spec.tip_offset)
+    x_full = robot_start.start_coordinates(full, coordinates, root, spec.q_start, posture)
+    q_full = coordinates.to_q(x_full)
+    locked = [full.getJointId(n) for n in locked_names]
     model = pin.buildReducedModel(full, locked, q_full) if locked else full
-    kept = [full.getJointId(n) for n in model.names[1:]]
-    q_start = np.array([q_full[full.joints[j].idx_q] for j in kept])
-    return Robot(spec, text, path, package_dirs, full, model, q_start, q_full)
+    kept = [coordinates.names.index(n) for n in JointCoordinates.of(model).names]
+    return Robot(
+        spec, text, path, dirs, full, model, x_full[kept], tip, q_full, tuple(locked_names)
+    )

@@ -1,24 +1,88 @@
 """Where a robot's URDF comes from: a file, or a robot shipped by example-robot-data.
 
 example-robot-data installs its descriptions under ``share/example-robot-data/robots`` of
-its distribution (no network, no ROS). A robot is named by its URDF file's stem
-(``panda``, ``ur5_robot``), or by that stem without ``_robot`` (``ur5``). Meshes are found
-through ``package://example-robot-data/...``, so the folder holding ``example-robot-data``
-is the package directory.
+its distribution (no network, no ROS), each package with its URDFs in ``urdf/`` or
+``robots/``. A robot is named by its file's stem (``panda``, ``ur5_robot``), that stem
+without ``_robot`` (``ur5``), or the name example-robot-data's own Python loader gives it
+(``kinova``, ``talos_arm``, ``solo12``, ...), which also picks the SRDF and the reference
+posture the start defaults to. Files without a single link (xacro leftovers such as
+``ur3.urdf``) are skipped. Meshes are found through ``package://example-robot-data/...``,
+so the folder holding ``example-robot-data`` is the package directory.
 """
 
 from __future__ import annotations
 
 import difflib
+from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
 from rrp_pin.errors import InvalidValueError
 
-__all__ = ["ERD_KEY", "known_robots", "resolve_example_robot"]
+__all__ = ["ERD_KEY", "ExampleRobot", "known_robots", "mesh_dirs", "resolve_example_robot"]
 
 ERD_KEY = "[robot] example_robot_data"
 """Config name used in messages about example-robot-data robots."""
+
+# example-robot-data's loader names: (package, file stem, SRDF stem, SRDF posture).
+_LOADERS: dict[str, tuple[str, str, str | None, str | None]] = {
+    "a1": ("a1_description", "a1", "a1", "standing"),
+    "anymal": ("anymal_b_simple_description", "anymal", "anymal", "standing"),
+    "anymal_c": ("anymal_c_simple_description", "anymal", "anymal", "standing"),
+    "anymal_kinova": (
+        "anymal_b_simple_description",
+        "anymal-kinova",
+        "anymal-kinova",
+        "standing_with_arm_up",
+    ),
+    "asr_twodof": ("asr_twodof_description", "TwoDofs", None, None),
+    "b1": ("b1_description", "b1", "b1", "standing"),
+    "bolt": ("bolt_description", "bolt", "bolt", "standing"),
+    "finger_edu": ("finger_edu_description", "finger_edu", "finger_edu", "hanging"),
+    "go1": ("go1_description", "go1", "go1", "standing"),
+    "hector": ("hector_description", "quadrotor_base", None, None),
+    "hyq": ("hyq_description", "hyq_no_sensors", "hyq", "standing"),
+    "icub": ("icub_description", "icub", "icub", "half_sitting"),
+    "icub_reduced": ("icub_description", "icub_reduced", "icub", "half_sitting"),
+    "iris": ("iris_description", "iris_simple", None, None),
+    "kinova": ("kinova_description", "kinova", "kinova", "arm_up"),
+    "panda": ("panda_description", "panda", "panda", "default"),
+    "simple_humanoid": ("simple_humanoid_description", "simple_humanoid", None, None),
+    "solo8": ("solo_description", "solo", "solo", "standing"),
+    "solo12": ("solo_description", "solo12", "solo", "standing"),
+    "talos": ("talos_data", "talos_reduced", "talos", "half_sitting"),
+    "talos_arm": ("talos_data", "talos_left_arm", "talos", "half_sitting"),
+    "talos_full": ("talos_data", "talos_full_v2", "talos", "half_sitting"),
+    "talos_full_box": ("talos_data", "talos_full_v2_box", "talos", "half_sitting"),
+    "ur3": ("ur_description", "ur3_robot", None, None),
+    "ur3_limited": ("ur_description", "ur3_joint_limited_robot", None, None),
+    "ur5": ("ur_description", "ur5_robot", None, None),
+    "ur5_limited": ("ur_description", "ur5_joint_limited_robot", None, None),
+    "ur10": ("ur_description", "ur10_robot", None, None),
+    "ur10_limited": ("ur_description", "ur10_joint_limited_robot", None, None),
+}
+
+
+@dataclass(frozen=True)
+class ExampleRobot:
+    """A robot of example-robot-data.
+
+    Attributes
+    ----------
+    name
+        The name it is found by.
+    urdf
+        Its URDF file.
+    srdf
+        The SRDF with its reference posture, if the loader names one.
+    posture
+        The name of that posture in the SRDF (``None``: the neutral configuration).
+    """
+
+    name: str
+    urdf: Path
+    srdf: Path | None = None
+    posture: str | None = None
 
 
 def _share() -> Path:
@@ -31,33 +95,54 @@ def _share() -> Path:
     return Path(str(dist.locate_file("cmeel.prefix/share")))
 
 
-def known_robots() -> dict[str, Path]:
-    """Every robot example-robot-data ships: name -> URDF file."""
+def mesh_dirs() -> list[Path]:
+    """The package directory of example-robot-data's meshes, if it is installed (else [])."""
+    try:
+        return [_share()]
+    except InvalidValueError:
+        return []
+
+
+def _is_stub(urdf: Path) -> bool:
+    return "<link" not in urdf.read_text(encoding="utf-8", errors="replace")
+
+
+def known_robots() -> dict[str, ExampleRobot]:
+    """Every robot example-robot-data ships, by every name it is found by, sorted."""
     robots = _share() / "example-robot-data" / "robots"
-    found: dict[str, Path] = {}
-    urdfs = sorted(robots.glob("*/urdf/*.urdf"))
+    urdfs = sorted([*robots.glob("*/urdf/*.urdf"), *robots.glob("*/robots/*.urdf")])
+    urdfs = [u for u in urdfs if not _is_stub(u)]
+    found: dict[str, ExampleRobot] = {}
+    for name, (package, stem, srdf, posture) in _LOADERS.items():
+        match = [u for u in urdfs if u.parents[1].name == package and u.stem == stem]
+        if match:
+            srdf_path = robots / package / "srdf" / f"{srdf}.srdf" if srdf else None
+            if srdf_path is not None and not srdf_path.is_file():
+                srdf_path, posture = None, None
+            found[name] = ExampleRobot(name, match[0], srdf_path, posture if srdf_path else None)
     for urdf in urdfs:
-        found[urdf.stem] = urdf
-    for urdf in urdfs:
-        if urdf.stem.endswith("_robot"):
-            found.setdefault(urdf.stem.removesuffix("_robot"), urdf)
+        for name in (urdf.stem, urdf.stem.removesuffix("_robot")):
+            found.setdefault(name, ExampleRobot(name, urdf))
     return dict(sorted(found.items()))
 
 
-def resolve_example_robot(name: str) -> tuple[Path, list[Path]]:
-    """The URDF file of an example-robot-data robot and the package directories of its meshes.
+def resolve_example_robot(name: str) -> tuple[ExampleRobot, list[Path]]:
+    """An example-robot-data robot and the package directories of its meshes.
 
     Raises
     ------
     InvalidValueError
         If example-robot-data is not installed or has no robot of that name (the message
-        suggests the closest names).
+        suggests the closest names and says how to list them all).
     """
     robots = known_robots()
     if name not in robots:
         close = difflib.get_close_matches(name, list(robots), n=3, cutoff=0.5)
-        hint = f"did you mean {', '.join(repr(c) for c in close)}?" if close else ""
+        hint = f"did you mean {', '.join(repr(c) for c in close)}? " if close else ""
         raise InvalidValueError(
-            ERD_KEY, name, f"one of the {len(robots)} robots of example-robot-data", hint
+            ERD_KEY,
+            name,
+            f"one of the {len(robots)} robot names of example-robot-data",
+            hint + "rrp-pin --list-robots lists them",
         )
     return robots[name], [_share()]

@@ -22,8 +22,10 @@ __all__ = [
     "BATCH_MIN",
     "BatchStatics",
     "force_torques",
+    "frame_jacobians",
     "frame_positions",
     "gravity_torques",
+    "moment_torques",
     "tip_jacobians",
 ]
 
@@ -52,16 +54,23 @@ def gravity_torques(
         model.gravity = saved
 
 
-def tip_jacobians(model: pinocchio.Model, data: pinocchio.Data, frame_id: int, qs: Array) -> Array:
-    """Linear Jacobians of a frame's origin, ``LOCAL_WORLD_ALIGNED``, shape ``(N, 3, nv)``."""
+def frame_jacobians(
+    model: pinocchio.Model, data: pinocchio.Data, frame_id: int, qs: Array
+) -> Array:
+    """Frame Jacobians in ``LOCAL_WORLD_ALIGNED``, shape ``(N, 6, nv)``: linear rows first."""
     import pinocchio as pin
 
     frame = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-    out = np.empty((len(qs), 3, model.nv))
+    out = np.empty((len(qs), 6, model.nv))
     for i, q in enumerate(qs):
         jacobian = pin.computeFrameJacobian(model, data, q, frame_id, frame)
-        out[i] = jacobian.reshape(6, model.nv)[:3]  # one joint: eigenpy returns a vector
+        out[i] = jacobian.reshape(6, model.nv)  # one joint: eigenpy returns a vector
     return out
+
+
+def tip_jacobians(model: pinocchio.Model, data: pinocchio.Data, frame_id: int, qs: Array) -> Array:
+    """Linear Jacobians of a frame's origin, ``LOCAL_WORLD_ALIGNED``, shape ``(N, 3, nv)``."""
+    return frame_jacobians(model, data, frame_id, qs)[:, :3]
 
 
 def force_torques(
@@ -73,6 +82,18 @@ def force_torques(
     """
     jacobians = tip_jacobians(model, data, frame_id, qs)
     return -np.einsum("nki,nk->ni", jacobians, forces_world)
+
+
+def moment_torques(
+    model: pinocchio.Model, data: pinocchio.Data, frame_id: int, qs: Array, moments_world: Array
+) -> Array:
+    """Holding efforts ``-J_w^T M`` [N·m or N] against moments [N·m] on a frame's link.
+
+    ``J_w`` is the angular part of the frame Jacobian (world axes, ``LOCAL_WORLD_ALIGNED``);
+    ``moments_world`` has one row per configuration.
+    """
+    jacobians = frame_jacobians(model, data, frame_id, qs)[:, 3:]
+    return -np.einsum("nki,nk->ni", jacobians, moments_world)
 
 
 def frame_positions(

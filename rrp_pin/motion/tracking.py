@@ -8,25 +8,40 @@ moves little between samples.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
 from rrp_pin.errors import TrackingError
-from rrp_pin.model import statics
 
-if TYPE_CHECKING:
-    import pinocchio
-
-__all__ = ["track_points"]
+__all__ = ["Trackable", "track_points"]
 
 Array = NDArray[np.float64]
 
 
+class Trackable(Protocol):
+    """What tracking needs of a robot (:class:`rrp_pin.Robot` is one).
+
+    Attributes
+    ----------
+    bounds
+        Lower and upper limits of each joint coordinate [rad or m].
+    """
+
+    @property
+    def bounds(self) -> tuple[Array, Array]:
+        """Lower and upper limits of each joint coordinate."""
+
+    def fk(self, q: Array) -> Array:
+        """Tip position [m] at joint coordinates ``q``."""
+
+    def tip_jacobian(self, q: Array) -> Array:
+        """Tip linear Jacobian ``(3, n)`` at joint coordinates ``q``."""
+
+
 def track_points(
-    model: pinocchio.Model,
-    frame_id: int,
+    robot: Trackable,
     points_m: Array,
     q_start: Array,
     times_s: Array,
@@ -39,10 +54,9 @@ def track_points(
 
     Parameters
     ----------
-    model
-        The robot model (joints with one coordinate each).
-    frame_id
-        The frame whose origin must reach the points.
+    robot
+        The robot; its joints are solved in joint coordinates (a continuous joint's
+        angle runs on past a turn, it does not wrap).
     points_m
         Target points [m], world frame, shape ``(N, 3)``.
     q_start
@@ -59,28 +73,27 @@ def track_points(
     Returns
     -------
     numpy.ndarray
-        Joint values, shape ``(N, nq)``, within the model's position limits.
+        Joint coordinates, shape ``(N, n)``, within the robot's position limits.
 
     Raises
     ------
     TrackingError
         If a point is not reached within ``tol_m`` (out of reach, or past a joint limit).
     """
-    data = model.createData()
-    lower, upper = model.lowerPositionLimit, model.upperPositionLimit
+    lower, upper = robot.bounds
     q = np.clip(np.asarray(q_start, dtype=float), lower, upper)
-    out = np.empty((len(points_m), model.nq))
+    out = np.empty((len(points_m), q.size))
     eye = np.eye(3)
     for i, target in enumerate(points_m):
         for _ in range(max_steps):
-            error = target - statics.frame_positions(model, data, frame_id, q[np.newaxis])[0]
+            error = target - robot.fk(q)
             if np.linalg.norm(error) <= tol_m:
                 break
-            jac = statics.tip_jacobians(model, data, frame_id, q[np.newaxis])[0]
+            jac = robot.tip_jacobian(q)
             step = jac.T @ np.linalg.solve(jac @ jac.T + damping_m**2 * eye, error)
             q = np.clip(q + step, lower, upper)
         else:
-            residual = target - statics.frame_positions(model, data, frame_id, q[np.newaxis])[0]
+            residual = target - robot.fk(q)
             if np.linalg.norm(residual) > tol_m:
                 raise TrackingError(i, float(times_s[i]), target, float(np.linalg.norm(residual)))
         out[i] = q

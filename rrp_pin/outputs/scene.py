@@ -18,25 +18,31 @@ import io
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from rrp_pin.errors import RenderError
 from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
+from rrp_pin.outputs.meshcat_parts import (
+    link_masses,
+    material,
+    meshcat_visualizer_class,
+    pose,
+    y_to,
+)
 from rrp_pin.result import Analysis
-
-if TYPE_CHECKING:
-    import pinocchio
 
 __all__ = [
     "ANIMATION_FPS",
     "END_HOLD_S",
+    "MAX_KEY_FRAMES",
     "ROOT_NODE",
     "Scene",
     "make_scene",
-    "meshcat_visualizer_class",
+    "render_scene",
     "scene_html",
 ]
 
@@ -44,6 +50,8 @@ ANIMATION_FPS = 30.0
 """Frame rate of the meshcat animation clip; sample times map to frames ``t * fps``."""
 END_HOLD_S = 1.0
 """The animation holds the final pose this long [s] before it starts again."""
+MAX_KEY_FRAMES = 300
+"""At most this many samples become animation key frames (more are thinned evenly)."""
 ROOT_NODE = "rrp"
 """meshcat node under which Pinocchio draws the arm (``rrp/visuals/<geometry>``)."""
 
@@ -56,70 +64,6 @@ _FIELD_OF_VIEW_DEG = 75.0  # meshcat's default camera
 Array = NDArray[np.float64]
 
 
-def _y_to(direction: Array) -> Array:
-    """A rotation matrix taking meshcat's cylinder axis (+y) to ``direction``."""
-    import pinocchio as pin
-
-    unit = direction / np.linalg.norm(direction)
-    return pin.Quaternion.FromTwoVectors(np.array([0.0, 1.0, 0.0]), unit).toRotationMatrix()
-
-
-def _pose(rotation: Array, translation: Array) -> Array:
-    pose = np.eye(4)
-    pose[:3, :3] = rotation
-    pose[:3, 3] = translation
-    return pose
-
-
-def _material(color: int, opacity: float = 1.0) -> Any:
-    import meshcat.geometry as mg
-
-    if opacity < 1.0:
-        return mg.MeshPhongMaterial(color=color, transparent=True, opacity=opacity)
-    return mg.MeshPhongMaterial(color=color)
-
-
-def _link_masses(model: pinocchio.Model) -> list[tuple[int, str, float]]:
-    """``(joint index, link name, mass [kg])`` of every body with a mass."""
-    import pinocchio as pin
-
-    names: dict[int, str] = {}
-    for frame in model.frames:  # the first body on a joint is the link the joint moves
-        if frame.type == pin.FrameType.BODY and frame.parentJoint > 0:
-            names.setdefault(frame.parentJoint, frame.name)
-    return [
-        (j, names.get(j, model.names[j]), float(model.inertias[j].mass))
-        for j in range(1, model.njoints)
-        if model.inertias[j].mass > 0.0
-    ]
-
-
-def meshcat_visualizer_class() -> type:
-    """Pinocchio's ``MeshcatVisualizer``, imported without a wasted half second.
-
-    ``pinocchio.visualize`` also sets up its viser viewer, which imports trimesh (0.5 s
-    here) and then gives up when viser itself is missing. When viser is not installed,
-    trimesh is hidden for that one import (the viser viewer could not work either way)
-    and is importable again right after.
-    """
-    import importlib.util
-    import sys
-
-    if "pinocchio.visualize" in sys.modules or "trimesh" in sys.modules:
-        from pinocchio.visualize import MeshcatVisualizer
-
-        return MeshcatVisualizer
-    hide = importlib.util.find_spec("viser") is None
-    if hide:
-        sys.modules["trimesh"] = None  # type: ignore[assignment]  # import fails fast
-    try:
-        from pinocchio.visualize import MeshcatVisualizer
-    finally:
-        if hide:
-            del sys.modules["trimesh"]
-    return MeshcatVisualizer
-
-
 class _Scene:
     """Draws the analysis into a meshcat visualizer and keeps what the frames need."""
 
@@ -128,17 +72,19 @@ class _Scene:
 
         self.analysis, self.arm, self.viewer = analysis, arm, viewer
         self.data = arm.model.createData()
-        self.pinocchio_viz = MeshcatVisualizer(arm.model, None, arm.visual_model())
+        visuals, self.notes = arm.visuals()
+        self.q = arm.coordinates.to_q(analysis.q)  # Pinocchio's configurations
+        self.pinocchio_viz = MeshcatVisualizer(arm.model, None, visuals)
         self.pinocchio_viz.initViewer(viewer=viewer)
         self.pinocchio_viz.loadViewerModel(ROOT_NODE)
-        self.masses = _link_masses(arm.model)
+        self.masses = link_masses(arm.model)
         self.points_m = self.extent_points()  # the camera frames these too
         longest = max(s.path.length_m for s in analysis.task.segments)
         self.size_m = max(longest, float(np.ptp(self.points_m, axis=0).max()))
         force = np.array(analysis.case.force_world)
         norm = float(np.linalg.norm(force))
         self.force_length_m = 0.45 * self.size_m
-        self.force_rotation = _y_to(force) if norm > 0.0 else None
+        self.force_rotation = y_to(force) if norm > 0.0 else None
 
     def extent_points(self) -> Array:
         """Joint origins and tip points over all samples [m], world frame."""
@@ -146,7 +92,7 @@ class _Scene:
 
         model, data = self.arm.model, self.data
         points = [np.zeros(3)]
-        for q in self.analysis.q:
+        for q in self.q[key_frames(len(self.q))]:
             pin.forwardKinematics(model, data, q)
             points += [data.oMi[j].translation.copy() for j in range(1, model.njoints)]
         return np.vstack([points, self.analysis.p_m])
@@ -163,26 +109,26 @@ class _Scene:
         for segment in self.analysis.task.segments:
             path = segment.path
             tube = viewer[f"path/tube_{segment.number}"]
-            tube.set_object(mg.Cylinder(path.length_m, 0.006 * size), _material(_PATH_COLOR))
+            tube.set_object(mg.Cylinder(path.length_m, 0.006 * size), material(_PATH_COLOR))
             middle = 0.5 * (path.start_m + path.end_m)
-            tube.set_transform(_pose(_y_to(path.end_m - path.start_m), middle))
+            tube.set_transform(pose(y_to(path.end_m - path.start_m), middle))
         for k, point in enumerate(self.analysis.task.points_m):
-            viewer[f"path/point_{k}"].set_object(mg.Sphere(0.015 * size), _material(_PATH_COLOR))
-            viewer[f"path/point_{k}"].set_transform(_pose(np.eye(3), point))
+            viewer[f"path/point_{k}"].set_object(mg.Sphere(0.015 * size), material(_PATH_COLOR))
+            viewer[f"path/point_{k}"].set_transform(pose(np.eye(3), point))
         heaviest = max((mass for *_, mass in self.masses), default=1.0)
         crowd = math.sqrt(3.0 / max(3, len(self.masses)))  # smaller markers on longer arms
         for _, link, mass in self.masses:
             radius = 0.14 * crowd * size * (mass / heaviest) ** (1.0 / 3.0)
-            viewer[f"com/{link}"].set_object(mg.Sphere(radius), _material(_COM_COLOR, 0.55))
+            viewer[f"com/{link}"].set_object(mg.Sphere(radius), material(_COM_COLOR, 0.55))
         if self.force_rotation is not None:
             length, radius = self.force_length_m, 0.012 * self.size_m
             head = 4.0 * radius
             shaft = viewer["force/shaft"]
-            shaft.set_object(mg.Cylinder(length - head, radius), _material(_FORCE_COLOR))
-            shaft.set_transform(_pose(np.eye(3), np.array([0.0, 0.5 * (length - head), 0.0])))
+            shaft.set_object(mg.Cylinder(length - head, radius), material(_FORCE_COLOR))
+            shaft.set_transform(pose(np.eye(3), np.array([0.0, 0.5 * (length - head), 0.0])))
             cone = viewer["force/head"]
-            cone.set_object(mg.Cylinder(head, 0.0, 0.0, 2.5 * radius), _material(_FORCE_COLOR))
-            cone.set_transform(_pose(np.eye(3), np.array([0.0, length - 0.5 * head, 0.0])))
+            cone.set_object(mg.Cylinder(head, 0.0, 0.0, 2.5 * radius), material(_FORCE_COLOR))
+            cone.set_transform(pose(np.eye(3), np.array([0.0, length - 0.5 * head, 0.0])))
 
     def place(self, viewer: Any, q: Array, tip_m: Array) -> None:
         """Put the arm, the centre-of-mass markers and the force arrow at ``q``."""
@@ -191,9 +137,9 @@ class _Scene:
         data = self.pinocchio_viz.data
         for joint, link, _ in self.masses:
             com = data.oMi[joint].act(self.arm.model.inertias[joint].lever)
-            viewer[f"com/{link}"].set_transform(_pose(np.eye(3), com))
+            viewer[f"com/{link}"].set_transform(pose(np.eye(3), com))
         if self.force_rotation is not None:
-            viewer["force"].set_transform(_pose(self.force_rotation, tip_m))
+            viewer["force"].set_transform(pose(self.force_rotation, tip_m))
 
     def set_camera(self) -> None:
         points = self.points_m
@@ -208,7 +154,7 @@ class _Scene:
         # The camera orbits the viewer's origin: shift the whole drawing so that the middle
         # of the move sits there. The camera itself is in meshcat's y-up frame, where
         # (x, y, z)_world is (x, z, -y).
-        self.viewer.set_transform(_pose(np.eye(3), -centre))
+        self.viewer.set_transform(pose(np.eye(3), -centre))
         position = [float(view[0]), float(view[2]), float(-view[1])]
         self.viewer["/Cameras/default/rotated/<object>"].set_property("position", position)
 
@@ -253,13 +199,24 @@ def make_scene(analysis: Analysis, arm: Arm | Robot | None = None) -> Scene:
     return Scene(scene_html(analysis, arm))
 
 
+def key_frames(count: int, limit: int = MAX_KEY_FRAMES) -> NDArray[np.int64]:
+    """Indices of the samples that become key frames: all, or ``limit`` evenly spread.
+
+    The first and the last sample are always among them.
+    """
+    if count <= limit:
+        return np.arange(count)
+    return np.unique(np.round(np.linspace(0, count - 1, limit)).astype(np.int64))
+
+
 def scene_html(analysis: Analysis, arm: Arm | Robot | None = None) -> str:
     """The meshcat static snapshot of ``analysis`` as one self-contained HTML page.
 
     Parameters
     ----------
     analysis
-        The analysed case: its samples drive the animation.
+        The analysed case: its samples drive the animation (at most
+        :data:`MAX_KEY_FRAMES` of them, evenly spread, for a long run).
     arm
         The arm or robot it was analysed with (its URDF gives the visual geometry);
         ``analysis.arm`` when omitted.
@@ -268,6 +225,17 @@ def scene_html(analysis: Analysis, arm: Arm | Robot | None = None) -> str:
     -------
     str
         HTML that opens offline in a browser with WebGL and plays the move.
+    """
+    return render_scene(analysis, arm)[0]
+
+
+def render_scene(analysis: Analysis, arm: Arm | Robot | None = None) -> tuple[str, tuple[str, ...]]:
+    """:func:`scene_html`, and one-line notes on what could not be drawn (missing meshes).
+
+    Raises
+    ------
+    RenderError
+        If meshcat cannot make the snapshot.
     """
     import meshcat
     from meshcat.animation import Animation
@@ -278,17 +246,22 @@ def scene_html(analysis: Analysis, arm: Arm | Robot | None = None) -> str:
     try:
         scene = _Scene(analysis, arm, viewer)
         scene.draw_static()
-        scene.place(viewer, analysis.q[0], analysis.p_m[0])
+        scene.place(viewer, scene.q[0], analysis.p_m[0])
         scene.set_camera()
         animation = Animation(default_framerate=ANIMATION_FPS)
-        times = [*analysis.t_s, analysis.t_s[-1] + END_HOLD_S]
+        frames = key_frames(len(analysis.t_s))
+        times = [*analysis.t_s[frames], analysis.t_s[-1] + END_HOLD_S]
         for i, t in enumerate(times):
-            k = min(i, len(analysis.t_s) - 1)
+            k = frames[min(i, len(frames) - 1)]
             with animation.at_frame(viewer, float(t) * ANIMATION_FPS) as frame:
-                scene.place(frame, analysis.q[k], analysis.p_m[k])
+                scene.place(frame, scene.q[k], analysis.p_m[k])
         scene.pinocchio_viz.viewer = viewer
         viewer.set_animation(animation, play=True, repetitions=math.inf)
-        return viewer.static_html()
+        return viewer.static_html(), scene.notes
+    except (ValueError, RuntimeError, KeyError) as error:
+        raise RenderError(
+            f"the 3D scene could not be drawn ({' '.join(str(error).split())})"
+        ) from None
     finally:
         process = viewer.window.server_proc
         process.kill()

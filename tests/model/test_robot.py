@@ -24,8 +24,8 @@ PANDA = RobotSpec(
 
 def _direct(spec: RobotSpec) -> tuple[pin.Model, int]:
     """The same robot built straight from Pinocchio, without rrp_pin."""
-    path, _ = resolve_example_robot(spec.example_robot_data)
-    model = pin.buildModelFromUrdf(str(path))
+    robot, _ = resolve_example_robot(spec.example_robot_data)
+    model = pin.buildModelFromUrdf(str(robot.urdf))  # the mimic finger as a joint of its own
     if spec.locked_joints:
         ids = [model.getJointId(n) for n in spec.locked_joints]
         model = pin.buildReducedModel(model, ids, np.array(spec.q_start))
@@ -78,7 +78,8 @@ def test_the_tip_stays_on_the_line_within_a_micrometre(robot_case):
 def test_locked_joints_leave_the_model_and_keep_their_value():
     robot = load_robot(PANDA)
     assert robot.joint_names == tuple(f"panda_joint{k}" for k in range(1, 8))
-    assert robot.full_model.nq == 9
+    assert robot.full_model.nq == 8  # panda_finger_joint2 mimics panda_finger_joint1
+    assert robot.coordinates.mimic == ()  # the reduced model: both fingers locked
     assert robot.q_start.tolist() == list(PANDA.q_start[:7])
 
 
@@ -95,8 +96,8 @@ def test_prismatic_joints_are_told_apart(tmp_path):
         (
             RobotSpec(example_robot_data="ur6"),
             rrp_pin.InvalidValueError,
-            r"^\[robot\] example_robot_data = 'ur6': expected one of the \d+ robots of "
-            r"example-robot-data \(did you mean 'ur5', ",
+            r"^\[robot\] example_robot_data = 'ur6': expected one of the \d+ robot names of "
+            r"example-robot-data \(did you mean 'ur5', .*\? rrp-pin --list-robots lists them\)$",
         ),
         (
             RobotSpec(example_robot_data="ur5", tip_frame="hand"),
@@ -106,7 +107,8 @@ def test_prismatic_joints_are_told_apart(tmp_path):
         (
             RobotSpec(example_robot_data="ur5", q_start=(0.0, 1.0)),
             rrp_pin.InvalidValueError,
-            r"^\[robot\] q_start = \[0.0, 1.0\]: expected 6 values, one per joint \(shoulder_pan",
+            r"^\[robot\] q_start = \[0.0, 1.0\]: expected 6 values, one per driven joint "
+            r"\(shoulder_pan",
         ),
         (
             RobotSpec(example_robot_data="ur5", locked_joints=("wrist",)),
@@ -123,13 +125,6 @@ def test_prismatic_joints_are_told_apart(tmp_path):
 def test_bad_robots_say_what_is_wrong(spec, error, message):
     with pytest.raises(error, match=message):
         load_robot(spec)
-
-
-def test_continuous_joints_are_refused(tmp_path):
-    urdf = tmp_path / "wheel.urdf"
-    urdf.write_text(ONE_LINK.format(effort=10).replace('type="revolute"', 'type="continuous"'))
-    with pytest.raises(rrp_pin.ModelBuildError, match=r"joint j is not revolute or prismatic$"):
-        load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip"))
 
 
 def test_spec_needs_exactly_one_source():

@@ -41,7 +41,11 @@ def test_files_are_what_the_folder_holds(seed_out):
 def test_the_case_is_the_seed_in_si_and_runs_again_to_the_same_table(seed_out):
     case = json.loads((seed_out / "summary.json").read_text())["case"]
     assert case["arm"] == {"d1": 0.125, "s3_max": 0.125, "a2": 0.0, "m1": 7.5, "m2": 5.0, "m3": 3.0}
-    assert case["load"] == {"force": [15.0, -20.0, 15.0], "gravity": [0.0, 0.0, -9.81]}
+    assert case["load"] == {
+        "force": [15.0, -20.0, 15.0],
+        "gravity": [0.0, 0.0, -9.81],
+        "moment": [0.0, 0.0, 0.0],
+    }
     assert case["profile"] == {"v_max": 0.016, "a_max": 0.0375, "rate": 10.0, "dwell": 0.0}
     assert case["path"]["start"] == [0.125, 0.0, 0.125]
     again = rrp_pin.analyze(parse_config(case)).to_dataframe()

@@ -1,0 +1,133 @@
+"""Where a robot starts: ``q_start`` read as joint coordinates, or a default posture.
+
+``q_start`` gives one angle [rad] or length [m] per driven joint. A list with one value
+per joint of the URDF in model order, mimic joints included, is accepted too, when each
+mimic value is what its leader implies (``multiplier * leader + offset``). Without
+``q_start``, an example-robot-data robot starts at its SRDF reference posture; any other
+at the neutral configuration, clipped to the limits.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import NDArray
+
+from rrp_pin.errors import InvalidValueError
+from rrp_pin.model.coordinates import JointCoordinates
+
+if TYPE_CHECKING:
+    import pinocchio
+
+__all__ = ["Posture", "as_numbers", "mimic_rules", "start_coordinates"]
+
+Array = NDArray[np.float64]
+_KEY = "[robot] q_start"
+
+
+@dataclass(frozen=True)
+class Posture:
+    """A named reference configuration in an SRDF file.
+
+    Attributes
+    ----------
+    srdf
+        The SRDF file.
+    name
+        The ``group_state`` name.
+    """
+
+    srdf: Path
+    name: str
+
+
+def as_numbers(values: object) -> tuple[float, ...]:
+    """``q_start`` as real, finite floats.
+
+    Raises
+    ------
+    InvalidValueError
+        For a value that is not a list of real numbers (a string, a complex number,
+        ``None``) or holds NaN or infinity.
+    """
+    if isinstance(values, str | bytes) or not hasattr(values, "__iter__"):
+        raise InvalidValueError(_KEY, values, "a list of numbers in rad or m")
+    out = []
+    for value in values:  # type: ignore[attr-defined]
+        if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer):
+            raise InvalidValueError(_KEY, values, "a list of real numbers in rad or m")
+        if not math.isfinite(float(value)):
+            raise InvalidValueError(_KEY, values, "finite numbers (no NaN or infinity)")
+        out.append(float(value))
+    return tuple(out)
+
+
+def mimic_rules(root: ET.Element) -> dict[str, tuple[str, float, float]]:
+    """Each mimic joint: its leader, multiplier and offset, from the URDF."""
+    rules = {}
+    for joint in root.findall("joint"):
+        mimic = joint.find("mimic")
+        if mimic is not None:
+            rules[joint.get("name", "")] = (
+                mimic.get("joint", ""),
+                float(mimic.get("multiplier", "1")),
+                float(mimic.get("offset", "0")),
+            )
+    return rules
+
+
+def _from_every_joint(
+    model: pinocchio.Model, coordinates: JointCoordinates, root: ET.Element, q: Array
+) -> Array:
+    values = dict(zip(model.names[1:], q, strict=True))
+    for name, (leader, multiplier, offset) in mimic_rules(root).items():
+        expected = multiplier * values[leader] + offset
+        if name in values and abs(values[name] - expected) > 1e-9:
+            raise InvalidValueError(
+                _KEY,
+                list(q),
+                f"{name} = {expected:g}, as it mimics {leader} ({multiplier:g} x {leader} "
+                f"+ {offset:g}); or leave the mimic joints out",
+            )
+    return np.array([values[name] for name in coordinates.names])
+
+
+def start_coordinates(
+    model: pinocchio.Model,
+    coordinates: JointCoordinates,
+    root: ET.Element,
+    q_start: tuple[float, ...] | None,
+    posture: Posture | None,
+) -> Array:
+    """The start configuration in joint coordinates [rad or m].
+
+    Raises
+    ------
+    InvalidValueError
+        If ``q_start`` has the wrong size, or gives a mimic joint a value its leader
+        does not imply.
+    """
+    import pinocchio as pin
+
+    if q_start is not None:
+        q = np.array(q_start, dtype=float)
+        if q.shape == (coordinates.size,):
+            return q
+        if coordinates.mimic and q.shape == (len(model.names) - 1,):
+            return _from_every_joint(model, coordinates, root, q)
+        raise InvalidValueError(
+            _KEY,
+            list(q_start),
+            f"{coordinates.size} values, one per driven joint ({', '.join(coordinates.names)})",
+        )
+    if posture is not None:
+        pin.loadReferenceConfigurations(model, str(posture.srdf), False)
+        if posture.name in model.referenceConfigurations:
+            return coordinates.from_q(np.array(model.referenceConfigurations[posture.name]))
+    lower, upper = coordinates.bounds(model)
+    return np.clip(coordinates.from_q(pin.neutral(model)), lower, upper)
