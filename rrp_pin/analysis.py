@@ -136,7 +136,7 @@ def _samples(
         p_m=p,
         gravity=arm.gravity_torques(q, case.gravity_world).reshape(q.shape),
         force=_tip_load(arm, q, case),
-        warnings=warnings,
+        path_warnings=warnings,
     )
 
 

@@ -71,9 +71,12 @@ def arm_text(analysis: Analysis) -> str:
             f"{1e3 * arm.s3_max:.4g}] mm, m = ({arm.m1:g}, {arm.m2:g}, {arm.m3:g}) kg"
         )
     locked = f", {', '.join(arm.locked_joints)} locked" if arm.locked_joints else ""
-    return (
-        f"robot {arm.name}, tip frame {arm.tip_frame}, {len(analysis.joint_names)} joints{locked}"
-    )
+    tip = getattr(analysis.arm, "tip_frame", arm.tip_frame)
+    if arm.tip_frame is None:
+        tip += " (the end of the longest chain; [robot] tip_frame picks another)"
+    if arm.tip_offset is not None:
+        tip += f" moved by ({', '.join(f'{1e3 * v:.4g}' for v in arm.tip_offset)}) mm"
+    return f"robot {arm.name}, tip frame {tip}, {len(analysis.joint_names)} joints{locked}"
 
 
 def case_line(analysis: Analysis) -> str:

@@ -17,10 +17,12 @@ from numpy.typing import NDArray
 
 from rrp_pin import describe
 from rrp_pin.case import Case
+from rrp_pin.design.limit_warnings import effort_warnings, velocity_warnings
 from rrp_pin.design.sizing import Sizing, size_actuators
 from rrp_pin.errors import MissingExtraError, ResultCheckError
 from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
+from rrp_pin.motion.joint_rates import joint_velocities
 from rrp_pin.motion.task import Task
 
 if TYPE_CHECKING:
@@ -85,9 +87,9 @@ class Analysis:
         Holding efforts against gravity [N·m or N], shape ``(N, n)``.
     force
         Holding efforts against the tip force [N·m or N], shape ``(N, n)``.
-    warnings
-        One-line warnings about the case that do not stop the analysis (a segment near
-        the theta1 axis).
+    path_warnings
+        One-line warnings about the path that do not stop the analysis (a segment near
+        the theta1 axis); :attr:`warnings` adds those about the joints' limits.
     """
 
     case: Case
@@ -100,7 +102,7 @@ class Analysis:
     p_m: Array
     gravity: Array
     force: Array
-    warnings: tuple[str, ...] = ()
+    path_warnings: tuple[str, ...] = ()
 
     @property
     def total(self) -> Array:
@@ -121,6 +123,24 @@ class Analysis:
     def is_rrp(self) -> bool:
         """Whether the analysed arm is the RRP arm (the seed's units and tables apply)."""
         return isinstance(self.arm, Arm)
+
+    @functools.cached_property
+    def joint_velocity(self) -> Array:
+        """Joint velocities [rad/s or m/s] at the samples, ``J qd = v_tip``, ``(N, n)``."""
+        return joint_velocities(self.arm, self.q, self.task.velocity_world(self.t_s))
+
+    @functools.cached_property
+    def warnings(self) -> tuple[str, ...]:
+        """Every one-line warning: the path's, then joints over a velocity or effort limit."""
+        skip = ("theta1",) if self.is_rrp else ()  # its speed: the theta1 axis warning
+        limits = np.asarray(self.arm.model.velocityLimit, dtype=float)
+        return (
+            *self.path_warnings,
+            *velocity_warnings(
+                self.joint_names, self.prismatic, self.t_s, self.joint_velocity, limits, skip=skip
+            ),
+            *effort_warnings(self.joint_names, self.t_s, self.sizing.utilisation),
+        )
 
     @functools.cached_property
     def sizing(self) -> Sizing:
@@ -205,7 +225,7 @@ class Analysis:
             *columns,
             ("payload_capacity_kg", sizing.payload_kg),
             ("margin", sizing.margin),
-            ("limiting_joint", np.array(names)[sizing.limiting_joint]),
+            ("limiting_joint", np.array([*names, ""])[sizing.limiting_joint]),
         ]
 
     def to_dataframe(self) -> pandas.DataFrame:

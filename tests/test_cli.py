@@ -417,8 +417,8 @@ def test_a_path_near_the_theta1_axis_warns_in_one_line_and_runs(tmp_path):
     assert result.returncode == 0, result.stderr
     assert result.stderr == (
         "warning: the path passes 5 mm from the theta1 axis (at t = 6.463 s), where theta1 must "
-        "turn at up to 3.2 rad/s (at t = 6.463 s; its limit is 1 rad/s); the efforts hold, but "
-        "check that theta1 can follow, or move the path away from the z axis\n"
+        "turn at up to 3.2 rad/s (at t = 6.463 s; its limit is 1 rad/s): the cause is the path's "
+        "position; the efforts hold, but move the path away from the z axis\n"
     )
     assert "## Warnings" in (tmp_path / "out" / "report.md").read_text()
 

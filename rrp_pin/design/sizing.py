@@ -64,7 +64,8 @@ class Sizing:
     effort_limits
         Effort limit of each joint [N·m or N]; ``inf`` for unlimited.
     utilisation
-        ``|total| / limit`` per sample and joint, shape ``(N, n)``.
+        ``|total| / limit`` per sample and joint, shape ``(N, n)``; NaN for a joint
+        without a limit.
     worst_utilisation
         The same for the worst direction of a tip force of the given magnitude.
     payload_kg
@@ -83,13 +84,20 @@ class Sizing:
 
     @property
     def limiting_joint(self) -> NDArray[np.int64]:
-        """Index of the most utilised joint per sample."""
-        return np.argmax(self.utilisation, axis=1)
+        """Index of the most utilised joint per sample (-1 when no joint has a limit)."""
+        if not np.any(np.isfinite(self.effort_limits)):
+            return np.full(len(self.utilisation), -1)
+        return np.nanargmax(self.utilisation, axis=1)
 
     @property
     def margin(self) -> Array:
-        """``1 - max utilisation`` per sample: negative where a joint is over its limit."""
-        return 1.0 - np.max(self.utilisation, axis=1)
+        """``1 - max utilisation`` per sample: negative where a joint is over its limit.
+
+        NaN when no joint has a limit.
+        """
+        if not np.any(np.isfinite(self.effort_limits)):
+            return np.full(len(self.utilisation), np.nan)
+        return 1.0 - np.nanmax(self.utilisation, axis=1)
 
     def check(self, *, tol: float = 1e-12) -> None:
         """Raise :class:`ResultCheckError` if the numbers contradict each other.
@@ -97,7 +105,7 @@ class Sizing:
         The worst direction can never be below the actual force's utilisation, and the
         capacity is never negative.
         """
-        gap = float(np.max(self.utilisation - self.worst_utilisation, initial=0.0))
+        gap = float(np.nanmax(self.utilisation - self.worst_utilisation, initial=0.0))
         if gap > tol:
             raise ResultCheckError("worst-direction utilisation below the actual one", gap, tol)
         if np.any(self.payload_kg < 0.0):
@@ -140,11 +148,12 @@ def size_actuators(analysis: Loaded) -> Sizing:
     mass = np.where(np.abs(total) > limits, 0.0, np.maximum(mass, 0.0))
     payload = np.min(mass, axis=1)
     joint = np.where(np.isfinite(payload), np.argmin(mass, axis=1), -1)
+    limited = np.isfinite(limits)
     return Sizing(
         joint_names=analysis.joint_names,
         effort_limits=limits,
-        utilisation=np.abs(total) / limits,
-        worst_utilisation=worst / limits,
+        utilisation=np.where(limited, np.abs(total) / limits, np.nan),
+        worst_utilisation=np.where(limited, worst / limits, np.nan),
         payload_kg=payload,
         payload_joint=joint,
     )

@@ -114,20 +114,43 @@ def start_coordinates(
     """
     import pinocchio as pin
 
+    lower, upper = coordinates.bounds(model)
     if q_start is not None:
         q = np.array(q_start, dtype=float)
-        if q.shape == (coordinates.size,):
-            return q
         if coordinates.mimic and q.shape == (len(model.names) - 1,):
-            return _from_every_joint(model, coordinates, root, q)
-        raise InvalidValueError(
-            _KEY,
-            list(q_start),
-            f"{coordinates.size} values, one per driven joint ({', '.join(coordinates.names)})",
-        )
+            q = _from_every_joint(model, coordinates, root, q)
+        if q.shape != (coordinates.size,):
+            raise InvalidValueError(
+                _KEY,
+                list(q_start),
+                f"{coordinates.size} values, one per driven joint ({', '.join(coordinates.names)})",
+            )
+        q = _within_turns(q, coordinates, lower, upper)
+        outside = np.flatnonzero((q < lower - 1e-12) | (q > upper + 1e-12))
+        if outside.size:
+            k = int(outside[0])
+            raise InvalidValueError(
+                _KEY,
+                list(q_start),
+                f"{coordinates.names[k]} within its limits [{lower[k]:g}, {upper[k]:g}]",
+                f"it is {q[k]:g}",
+            )
+        return q
     if posture is not None:
         pin.loadReferenceConfigurations(model, str(posture.srdf), False)
         if posture.name in model.referenceConfigurations:
-            return coordinates.from_q(np.array(model.referenceConfigurations[posture.name]))
-    lower, upper = coordinates.bounds(model)
+            q = coordinates.from_q(np.array(model.referenceConfigurations[posture.name]))
+            return np.clip(_within_turns(q, coordinates, lower, upper), lower, upper)
     return np.clip(coordinates.from_q(pin.neutral(model)), lower, upper)
+
+
+def _within_turns(q: Array, coordinates: JointCoordinates, lower: Array, upper: Array) -> Array:
+    """Revolute angles outside their limits moved by whole turns inside them, if they fit."""
+    out = q.copy()
+    for k, kind in enumerate(coordinates.kinds):
+        if kind == "revolute" and not lower[k] <= out[k] <= upper[k]:
+            turns = np.ceil((lower[k] - out[k]) / (2 * np.pi))
+            moved = out[k] + 2 * np.pi * turns
+            if lower[k] <= moved <= upper[k]:
+                out[k] = moved
+    return out

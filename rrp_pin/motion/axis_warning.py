@@ -65,13 +65,30 @@ class AxisApproach:
         if not (near or fast):
             return None
         where = "" if self.segment is None else f"segment {self.segment}: "
-        return (
-            f"{where}the path passes {1e3 * self.distance_m:.3g} mm from the theta1 axis "
-            f"(at t = {self.closest_time_s:.4g} s), where theta1 must turn at up to "
-            f"{self.peak_rate_radps:.3g} rad/s (at t = {self.peak_time_s:.4g} s; its limit is "
-            f"{velocity_limit_radps:g} rad/s); the efforts hold, but check that theta1 can "
-            "follow, or move the path away from the z axis"
+        passes = (
+            f"the path passes {1e3 * self.distance_m:.3g} mm from the theta1 axis "
+            f"(at t = {self.closest_time_s:.4g} s)"
         )
+        turns = (
+            f"theta1 must turn at up to {self.peak_rate_radps:.3g} rad/s (at t = "
+            f"{self.peak_time_s:.4g} s; its limit is {velocity_limit_radps:g} rad/s)"
+        )
+        if near and fast:
+            cause = (
+                f"{passes}, where {turns}: the cause is the path's position; the efforts "
+                "hold, but move the path away from the z axis"
+            )
+        elif near:
+            cause = (
+                f"{passes}, closer than {1e3 * near_axis_m:.3g} mm, though {turns}: the "
+                "efforts hold; a path nearer still would make theta1 swing fast"
+            )
+        else:
+            cause = (
+                f"{turns}, while {passes}: the cause is the speed; lower v_max, or move "
+                "the path away from the z axis"
+            )
+        return where + cause
 
 
 def axis_approach(

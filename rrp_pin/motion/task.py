@@ -217,6 +217,12 @@ class Task:
         """Speed along the path [m/s] at task times ``t_s`` [s]."""
         return self._each(t_s, snap_tol_s, "velocity")[1]
 
+    def velocity_world(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> Array:
+        """Tip velocity [m/s], world frame, at task times ``t_s`` [s], shape ``(..., 3)``."""
+        index, v = self._each(t_s, snap_tol_s, "velocity")
+        directions = np.array([seg.path.direction for seg in self.segments])[index]
+        return v[..., np.newaxis] * directions
+
     def acceleration(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> Array:
         """Acceleration along the current segment [m/s^2] at task times ``t_s`` [s]."""
         return self._each(t_s, snap_tol_s, "acceleration")[1]

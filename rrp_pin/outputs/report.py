@@ -64,7 +64,8 @@ def _case_section(analysis: Analysis) -> list[str]:
     else:
         rows = [
             ("robot", arm.name, ""),
-            ("tip frame", arm.tip_frame, ""),
+            ("tip frame", analysis.arm.tip_frame, ""),  # type: ignore[union-attr]
+            ("tip offset in the tip frame", vec(arm.tip_offset or (0, 0, 0), 1e3), "mm"),
             ("joints", ", ".join(analysis.joint_names), ""),
             ("locked joints", ", ".join(arm.locked_joints) or "none", ""),
         ]

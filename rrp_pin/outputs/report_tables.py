@@ -128,6 +128,9 @@ def sizing_section(analysis: Analysis) -> list[str]:
     for j, name in enumerate(analysis.joint_names):
         scale, unit = effort_scale(analysis, j)
         limit = sizing.effort_limits[j]
+        if not math.isfinite(limit):
+            rows.append([effort_symbol(name), "none", "no limit", "no limit"])
+            continue
         i, w = (
             int(np.argmax(sizing.utilisation[:, j])),
             int(np.argmax(sizing.worst_utilisation[:, j])),
@@ -135,13 +138,20 @@ def sizing_section(analysis: Analysis) -> list[str]:
         rows.append(
             [
                 f"{effort_symbol(name)}",
-                "none" if not math.isfinite(limit) else f"{fixed(scale * limit, 1)} {unit}",
+                f"{fixed(scale * limit, 1)} {unit}",
                 f"{_percent(sizing.utilisation[i, j])} at {t[i]:.3f} s",
                 f"{_percent(sizing.worst_utilisation[w, j])} at {t[w]:.3f} s",
             ]
         )
-    worst = int(np.argmin(sizing.margin))
-    limiting = analysis.joint_names[int(sizing.limiting_joint[worst])]
+    if np.all(np.isnan(sizing.margin)):
+        limiting_line = "No joint has an effort limit: nothing limits the load."
+    else:
+        worst = int(np.nanargmin(sizing.margin))
+        limiting = analysis.joint_names[int(sizing.limiting_joint[worst])]
+        limiting_line = (
+            f"Limiting joint: {limiting}, margin {_percent(sizing.margin[worst])} at "
+            f"t = {t[worst]:.3f} s (1 - the largest utilisation)."
+        )
     k = int(np.argmin(sizing.payload_kg))
     payload = sizing.payload_kg[k]
     if math.isfinite(payload):
@@ -158,8 +168,7 @@ def sizing_section(analysis: Analysis) -> list[str]:
         "each joint most: |gravity part| + |F| |J column|.",
         "",
         *table(["effort", "limit", "peak utilisation", "worst direction, peak"], rows),
-        f"Limiting joint: {limiting}, margin {_percent(sizing.margin[worst])} at "
-        f"t = {t[worst]:.3f} s (1 - the largest utilisation).",
+        limiting_line,
         "",
         f"Payload capacity along the path (an extra mass at the tip, under g): {capacity}.",
         "",

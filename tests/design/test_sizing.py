@@ -84,7 +84,10 @@ def test_a_joint_without_a_limit_is_never_the_limit(one_link, tmp_path):
     urdf = tmp_path / "free.urdf"
     urdf.write_text(ONE_LINK.format(effort=0))
     sizing = size_actuators(_analysis(RobotSpec(urdf=str(urdf), tip_frame="tip", q_start=(0.3,))))
-    assert np.all(sizing.utilisation == 0.0)
+    assert np.all(np.isnan(sizing.utilisation))  # no limit: no utilisation, not 0 %
+    assert np.all(np.isnan(sizing.worst_utilisation))
+    assert np.all(np.isnan(sizing.margin))
+    assert set(sizing.limiting_joint) == {-1}
     assert np.all(np.isinf(sizing.payload_kg))
     assert set(sizing.payload_joint) == {-1}
 

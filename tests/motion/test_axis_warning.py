@@ -48,16 +48,23 @@ def test_the_seed_case_gets_no_warning():
     assert rrp_pin.analyze().warnings == ()
 
 
-def test_near_or_fast_each_warn_and_the_message_has_the_numbers():
+def test_near_or_fast_each_warn_and_say_which_is_the_cause():
     near = NEAR.task().segments[0]
     approach = axis_approach(near.path, near.profile)
     message = approach.warning(near_axis_m=0.00625, velocity_limit_radps=1.0)
+    passes = "the path passes 5 mm from the theta1 axis (at t = 6.463 s)"
+    turns = "theta1 must turn at up to 3.2 rad/s (at t = 6.463 s; its limit is {} rad/s)"
     assert message == (
-        "the path passes 5 mm from the theta1 axis (at t = 6.463 s), where theta1 must turn at "
-        "up to 3.2 rad/s (at t = 6.463 s; its limit is 1 rad/s); the efforts hold, but check "
-        "that theta1 can follow, or move the path away from the z axis"
+        f"{passes}, where {turns.format(1)}: the cause is the path's position; the efforts "
+        "hold, but move the path away from the z axis"
     )
-    assert approach.warning(near_axis_m=0.001, velocity_limit_radps=1.0) is not None  # fast
-    assert approach.warning(near_axis_m=0.00625, velocity_limit_radps=10.0) is not None  # near
+    assert approach.warning(near_axis_m=0.001, velocity_limit_radps=1.0) == (
+        f"{turns.format(1)}, while {passes}: the cause is the speed; lower v_max, or move the "
+        "path away from the z axis"
+    )
+    assert approach.warning(near_axis_m=0.00625, velocity_limit_radps=10.0) == (
+        f"{passes}, closer than 6.25 mm, though {turns.format(10)}: the efforts hold; a path "
+        "nearer still would make theta1 swing fast"
+    )
     assert approach.warning(near_axis_m=0.001, velocity_limit_radps=10.0) is None
     assert rrp_pin.analyze(NEAR).warnings == (message,)
