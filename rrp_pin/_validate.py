@@ -79,10 +79,16 @@ def check_metres(
 
 
 def _as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    if value is None or isinstance(value, str | bytes):
+        raise InvalidValueError(name, value, "an array of real numbers")
     try:
-        array = np.asarray(value, dtype=float)
+        raw = np.asarray(value)
+        complex_numbers = np.iscomplexobj(raw)
+        array = np.asarray(raw, dtype=float) if not complex_numbers else raw
     except (TypeError, ValueError):
         raise InvalidValueError(name, value, "an array of real numbers") from None
+    if complex_numbers:
+        raise InvalidValueError(name, value, "real numbers (not complex)")
     if not np.all(np.isfinite(array)):
         raise InvalidValueError(name, value, "finite numbers (no NaN or infinity)")
     return array

@@ -65,6 +65,11 @@ def _parser(prog: str) -> argparse.ArgumentParser:
     parser.add_argument(
         "--timings", action="store_true", help="print the wall time of each stage on stderr"
     )
+    parser.add_argument(
+        "--list-robots",
+        action="store_true",
+        help="list the robots of example-robot-data ([robot] example_robot_data) and exit",
+    )
     parser.add_argument("--debug", action="store_true", help="show tracebacks of internal errors")
     return parser
 
@@ -89,6 +94,11 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
     from rrp_pin.design.envelope import not_for_robots
     from rrp_pin.model.params import ArmParams
 
+    if args.list_robots:
+        from rrp_pin.model.robot_source import catalog_lines
+
+        print("\n".join(catalog_lines()))
+        return 0
     out: Path = args.out
     if out.exists() and not out.is_dir():
         raise InvalidValueError("--out", str(out), "a folder (this is a file)")

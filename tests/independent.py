@@ -50,11 +50,45 @@ ONE_LINK = """<robot name="one">
 def load_urdf(urdf_text: str) -> yourdfpy.URDF:
     """Parse URDF text with yourdfpy, without meshes."""
     return yourdfpy.URDF.load(
-        io.StringIO(urdf_text),
+        io.BytesIO(urdf_text.encode("utf-8")),  # bytes: an XML declaration is allowed
         load_meshes=False,
         build_collision_scene_graph=False,
         load_collision_meshes=False,
     )
+
+
+# Two links on joints about -y: j1 a continuous joint, j2 mimics it (j2 = 0.5 j1 + 0.1);
+# 1 kg at 0.2 m on the first link, 2 kg at 0.15 m past the second joint (0.4 m out).
+MIMIC = """<robot name="mimic2">
+  <link name="base"/>
+  <link name="l1"><inertial><origin xyz="0.2 0 0"/><mass value="1"/>
+    <inertia ixx="1e-3" ixy="0" ixz="0" iyy="1e-3" iyz="0" izz="1e-3"/></inertial></link>
+  <link name="l2"><inertial><origin xyz="0.15 0 0"/><mass value="2"/>
+    <inertia ixx="1e-3" ixy="0" ixz="0" iyy="1e-3" iyz="0" izz="1e-3"/></inertial></link>
+  <link name="tip"/>
+  <joint name="j1" type="{kind}"><parent link="base"/><child link="l1"/><axis xyz="0 -1 0"/>
+    <limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0.4 0 0"/><axis xyz="0 -1 0"/>
+    <limit lower="-3" upper="3" effort="10" velocity="1"/>
+    <mimic joint="j1" multiplier="0.5" offset="0.1"/></joint>
+  <joint name="t" type="fixed"><parent link="l2"/><child link="tip"/><origin xyz="0.3 0 0"/></joint>
+</robot>
+"""
+
+
+def rotation_vector(before: Array, after: Array) -> Array:
+    """The small rotation [rad], world axes, from rotation matrix ``before`` to ``after``."""
+    delta = after @ before.T
+    return 0.5 * np.array(
+        [delta[2, 1] - delta[1, 2], delta[0, 2] - delta[2, 0], delta[1, 0] - delta[0, 1]]
+    )
+
+
+def tip_rotation(robot: yourdfpy.URDF, q: Array, frame: str = "tip") -> Array:
+    """Rotation matrix of ``frame`` in the base frame at configuration ``q``."""
+    robot.update_cfg(np.asarray(q, dtype=float))
+    return robot.get_transform(frame, robot.base_link)[:3, :3].copy()
 
 
 def visual_colours(urdf_text: str) -> dict[str, tuple[float, float, float, float]]:

@@ -59,9 +59,7 @@ def velocity_warnings(
     return tuple(out)
 
 
-def effort_warnings(
-    joint_names: Sequence[str], t_s: Array, utilisation: Array
-) -> tuple[str, ...]:
+def effort_warnings(joint_names: Sequence[str], t_s: Array, utilisation: Array) -> tuple[str, ...]:
     """One line per joint whose peak utilisation exceeds 1 (joints without a limit: none).
 
     Parameters

@@ -17,7 +17,8 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
-from rrp_pin.errors import InvalidValueError
+from rrp_pin.errors import InvalidValueError, ModelBuildError
+from rrp_pin.model.urdf_check import chain_summary, parse_urdf
 
 __all__ = ["ERD_KEY", "ExampleRobot", "known_robots", "mesh_dirs", "resolve_example_robot"]
 
@@ -146,3 +147,19 @@ def resolve_example_robot(name: str) -> tuple[ExampleRobot, list[Path]]:
             hint + "rrp-pin --list-robots lists them",
         )
     return robots[name], [_share()]
+
+
+def catalog_lines() -> list[str]:
+    """One line per robot name: its driven (and mimic) joints, a tip frame, the start, the file."""
+    share = _share() / "example-robot-data" / "robots"
+    rows = [("name", "joints", "tip frame (suggested)", "start", "file")]
+    for name, robot in known_robots().items():
+        try:
+            summary = chain_summary(parse_urdf(robot.urdf.read_text(encoding="utf-8"), name))
+        except ModelBuildError:
+            continue
+        joints = f"{len(summary.driven)}" + (f"+{len(summary.mimic)}m" if summary.mimic else "")
+        file = robot.urdf.relative_to(share).as_posix()
+        rows.append((name, joints, summary.tip, robot.posture or "neutral", file))
+    widths = [max(len(row[k]) for row in rows) for k in range(4)]
+    return ["  ".join([*(f"{c:{w}}" for c, w in zip(r, widths, strict=False)), r[4]]) for r in rows]

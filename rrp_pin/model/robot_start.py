@@ -90,7 +90,7 @@ def _from_every_joint(
         if name in values and abs(values[name] - expected) > 1e-9:
             raise InvalidValueError(
                 _KEY,
-                list(q),
+                [float(v) for v in q],
                 f"{name} = {expected:g}, as it mimics {leader} ({multiplier:g} x {leader} "
                 f"+ {offset:g}); or leave the mimic joints out",
             )

@@ -9,13 +9,17 @@ import math
 from collections.abc import Mapping
 
 import numpy as np
+from numpy.typing import NDArray
 
 from rrp_pin._markdown import fixed, table
 from rrp_pin.describe import effort_decimals, effort_scale, effort_symbol
 from rrp_pin.outputs.seed_table import SEED_COLUMNS, compare_with_seed, is_seed_case
-from rrp_pin.result import Analysis
+from rrp_pin.result import PARTS, Analysis
 
-__all__ = ["data_section", "seed_section", "sizing_section"]
+__all__ = ["MAX_TABLE_ROWS", "data_section", "seed_section", "shown_rows", "sizing_section"]
+
+MAX_TABLE_ROWS = 200
+"""Longer runs show only their telling samples in ``report.md`` (:func:`shown_rows`)."""
 
 _ERRATA_NAMES = {
     "E2": "the Fy term of τ2 with the wrong sign",
@@ -40,19 +44,45 @@ def _efforts(analysis: Analysis, part: str, i: int) -> list[str]:
     return cells
 
 
+def shown_rows(analysis: Analysis, max_rows: int = MAX_TABLE_ROWS) -> NDArray[np.int64]:
+    """The samples the report's tables show: all, or for a long run the telling ones.
+
+    Over ``max_rows`` samples: the first and the last, every segment's start, t1, t2 and
+    end, and the sample of each peak (every part, every joint); the rest stay in
+    ``reactions.csv``.
+    """
+    count = len(analysis.t_s)
+    if count <= max_rows:
+        return np.arange(count)
+    switches = np.searchsorted(analysis.t_s, analysis.task.switch_times_s - 1e-9)
+    peaks = [
+        int(np.argmax(np.abs(getattr(analysis, part)[:, j])))
+        for part in PARTS
+        for j in range(len(analysis.joint_names))
+    ]
+    picked = np.concatenate([[0, count - 1], np.minimum(switches, count - 1), peaks])
+    return np.unique(picked)
+
+
 def data_section(analysis: Analysis) -> list[str]:
     """The samples (the RRP arm's in the layout of the report's appendix A.1), poses, totals."""
     efforts = _efforts_header(analysis)
+    rows = shown_rows(analysis)
     a1 = [
-        [f"{t:.3f}", *_efforts(analysis, "gravity", i), *_efforts(analysis, "force", i)]
-        for i, t in enumerate(analysis.t_s)
+        [
+            f"{analysis.t_s[i]:.3f}",
+            *_efforts(analysis, "gravity", i),
+            *_efforts(analysis, "force", i),
+        ]
+        for i in rows
     ]
     joints = [
         f"{name} ({'mm' if prismatic else 'deg'})"
         for name, prismatic in zip(analysis.joint_names, analysis.prismatic, strict=True)
     ]
     poses = []
-    for i, t in enumerate(analysis.t_s):
+    for i in rows:
+        t = analysis.t_s[i]
         q = [
             fixed(1e3 * v if prismatic else math.degrees(v), 3)
             for v, prismatic in zip(analysis.q[i], analysis.prismatic, strict=True)
@@ -64,6 +94,16 @@ def data_section(analysis: Analysis) -> list[str]:
         "",
         "Reactions under gravity only, then under the external (tip) force only; holding sign.",
         "",
+        *(
+            []
+            if len(rows) == len(analysis.t_s)
+            else [
+                f"{len(rows)} of the {len(analysis.t_s)} samples: the first and the last, every "
+                "segment's start, t1, t2 and end, and each peak; all of them are in "
+                "`reactions.csv`.",
+                "",
+            ]
+        ),
         *table(
             ["t (s)", *(f"gravity {e}" for e in efforts), *(f"external {e}" for e in efforts)],
             a1,

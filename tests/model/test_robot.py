@@ -5,11 +5,21 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 import pytest
-from independent import ONE_LINK
+from independent import (
+    MIMIC,
+    ONE_LINK,
+    gradient,
+    jacobian,
+    potential_energy,
+    rotation_vector,
+    tip_position,
+    tip_rotation,
+)
+from independent import load_urdf as urdf_model
 
 import rrp_pin
 from rrp_pin.model.robot import RobotSpec, load_robot
-from rrp_pin.model.robot_source import resolve_example_robot
+from rrp_pin.model.robot_source import known_robots, resolve_example_robot
 
 UR5 = RobotSpec(
     example_robot_data="ur5", tip_frame="tool0", q_start=(0.0, -1.2, 1.5, -1.9, -1.57, 0.0)
@@ -147,3 +157,120 @@ def test_an_unreachable_point_names_the_sample_and_the_residual(tmp_path):
         rrp_pin.analyze(case)
     # The arm is 0.5 m long: at best it points at the target and misses it by the rest.
     assert info.value.residual_m == pytest.approx(np.hypot(0.5, 0.0025) - 0.5, rel=1e-6)
+
+
+KINOVA = RobotSpec(example_robot_data="kinova")
+
+
+def test_kinova_runs_by_name_from_its_srdf_posture_and_equals_an_independent_computation(rng):
+    robot = load_robot(KINOVA)
+    assert robot.tip_frame == "j2s6s200_end_effector"  # the end of its longest chain
+    assert robot.coordinates.kinds.count("continuous") == 3
+    # arm_up of kinova.srdf, joint 3 moved by a turn into its URDF limits [0.33, 5.95]
+    np.testing.assert_allclose(
+        robot.q_start, [1.5707, 2.618, -1.5707 + 2 * np.pi, 3.1415, 2.618, 0.0], atol=1e-12
+    )
+    urdf = urdf_model(robot.urdf)
+    g = np.array([0.0, 0.0, -9.81])
+    lower, upper = robot.bounds
+    for _ in range(8):
+        finite = np.isfinite(lower)
+        q = rng.uniform(np.where(finite, lower, -7.0), np.where(finite, upper, 7.0))
+        tip = lambda x: tip_position(urdf, x, "j2s6s200_end_effector")  # noqa: E731
+        np.testing.assert_allclose(robot.fk(q), tip(q), atol=1e-9)
+        expected = gradient(lambda x: potential_energy(urdf, x, g), q)
+        np.testing.assert_allclose(robot.gravity_torques(q, g), expected, atol=1e-6)
+        force = rng.normal(0, 20, 3)
+        np.testing.assert_allclose(
+            robot.force_torques(q, force), -jacobian(tip, q).T @ force, atol=1e-6
+        )
+    case = rrp_pin.Case(
+        arm=KINOVA, end_m=tuple(np.add(robot.fk(robot.q_start), [-0.1, 0.1, -0.05]))
+    )
+    analysis = rrp_pin.analyze(case, robot)
+    analysis.check()
+    assert analysis.joint_names == tuple(f"j2s6s200_joint_{k}" for k in range(1, 7))
+
+
+def test_a_tip_offset_and_a_moment_do_virtual_work_on_translations_and_rotations(tmp_path, rng):
+    urdf = tmp_path / "one.urdf"
+    urdf.write_text(
+        MIMIC.format(kind="revolute").replace(
+            '<mimic joint="j1" multiplier="0.5" offset="0.1"/>', ""
+        )
+    )
+    offset = np.array([0.02, -0.03, 0.05])
+    robot = load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip", tip_offset=tuple(offset)))
+    reference = urdf_model(robot.urdf)
+    for q in rng.uniform(-2.5, 2.5, (10, 2)):
+        point = lambda x: tip_position(reference, x) + tip_rotation(reference, x) @ offset  # noqa: E731
+        np.testing.assert_allclose(robot.fk(q), point(q), atol=1e-12)
+        force, moment = rng.normal(0, 10, 3), rng.normal(0, 3, 3)
+        np.testing.assert_allclose(
+            robot.force_torques(q, force), -jacobian(point, q).T @ force, atol=1e-7
+        )
+        # tau . dq + M . dtheta = 0 for every small rotation dtheta of the tip link
+        h = 1e-6
+        for i in range(2):
+            dq = np.zeros(2)
+            dq[i] = h
+            turn = rotation_vector(tip_rotation(reference, q - dq), tip_rotation(reference, q + dq))
+            assert robot.moment_torques(q, moment)[i] == pytest.approx(
+                -moment @ turn / (2 * h), abs=1e-7
+            )
+
+
+def test_q_start_may_list_mimic_joints_when_they_agree(tmp_path):
+    urdf = tmp_path / "mimic.urdf"
+    urdf.write_text(MIMIC.format(kind="revolute"))
+    robot = load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip", q_start=(0.4, 0.3)))
+    assert robot.q_start.tolist() == [0.4]
+    with pytest.raises(
+        rrp_pin.InvalidValueError,
+        match=r"^\[robot\] q_start = \[0.4, 0.5\]: expected j2 = 0.3, as it mimics j1 \(0.5 x j1 "
+        r"\+ 0.1\); or leave the mimic joints out$",
+    ):
+        load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip", q_start=(0.4, 0.5)))
+    with pytest.raises(rrp_pin.InvalidValueError, match=r"j2 mimics j1, lock j1 instead$"):
+        load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip", locked_joints=("j2",)))
+    with pytest.raises(
+        rrp_pin.InvalidValueError,
+        match=r"^\[robot\] q_start = \[3.1\]: expected j1 within its limits \[-3, 3\] "
+        r"\(it is 3.1\)$",
+    ):
+        load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip", q_start=(3.1,)))  # no turn fits
+    moved = load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip", q_start=(4.0,)))
+    assert moved.q_start.tolist() == [4.0 - 2 * np.pi]  # the same pose, a turn back
+
+
+@pytest.mark.parametrize(
+    ("value", "message"),
+    [
+        (dict(locked_joints="j"), r"^\[robot\] locked_joints = 'j': expected a list of strings"),
+        (dict(q_start=(1j, 0.0)), r"^\[robot\] q_start = \(1j, 0.0\): expected a list of real"),
+        (
+            dict(q_start=None, tip_offset=(0.0, 0.1)),
+            r"^\[robot\] tip_offset = \(0.0, 0.1\): expected",
+        ),
+        (dict(tip_frame=3), r"^\[robot\] tip_frame = 3: expected a string in quotes$"),
+    ],
+)
+def test_bad_spec_values_are_one_clear_error_each(value, message):
+    with pytest.raises(rrp_pin.InvalidValueError, match=message):
+        RobotSpec(example_robot_data="ur5", **value)
+
+
+def test_every_robot_of_example_robot_data_loads_or_says_why_in_one_line():
+    loaded, refused = 0, []
+    for robot in {r.urdf: r for r in known_robots().values()}.values():
+        try:
+            model = load_robot(RobotSpec(example_robot_data=robot.name))
+        except rrp_pin.RRPError as error:
+            refused.append(str(error))
+            continue
+        loaded += 1
+        q = model.q_start
+        assert np.all(np.isfinite(model.gravity_torques(q)))
+        assert model.fk(q).shape == (3,)
+    assert loaded >= 55, refused
+    assert all("\n" not in message for message in refused)
