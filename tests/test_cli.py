@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from independent import OUTPUT_FILES
+from independent import MIMIC, OUTPUT_FILES
 
 from rrp_pin.model import ArmParams, closed_form, kinematics
 
@@ -398,7 +398,7 @@ def test_internal_errors_exit_1_with_one_line_and_debug_shows_the_traceback(
         raise OSError("disk full")
 
     # Fails after reactions.csv and the plots are staged: still nothing may be written.
-    monkeypatch.setattr("rrp_pin.outputs.scene.scene_html", broken_scene)
+    monkeypatch.setattr("rrp_pin.outputs.scene.render_scene", broken_scene)
     monkeypatch.setattr(Analysis, "check", lambda self, **_: None)
     assert cli.main([]) == 1
     assert not (tmp_path / "out").exists()
@@ -564,3 +564,128 @@ def test_bench_script_prints_its_ratios(tmp_path):
     assert re.search(r"ratios: loop/batch = [\d.]+x, batch/closed = [\d.]+x", result.stdout)
     assert re.search(r"largest difference \d\.\de-1[2-9]", result.stdout)
     assert "largest stage: " in result.stdout
+
+
+FINGER = """  <link name="finger"><inertial><mass value="0.5"/>
+    <inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+  <joint name="f" type="prismatic"><parent link="l2"/><child link="finger"/>
+    <origin xyz="0.3 0 0"/><axis xyz="1 0 0"/><limit lower="0" upper="0.05" effort="10"
+    velocity="1"/><mimic joint="j2" multiplier="0.01"/></joint>
+</robot>
+"""
+
+
+def _two_link(effort: float = 10.0, finger: bool = False) -> str:
+    """The two-link arm of tests/independent.py: j1 continuous, j2 driven; a finger mimics j2."""
+    text = MIMIC.format(kind="continuous").replace(
+        '<mimic joint="j1" multiplier="0.5" offset="0.1"/>', ""
+    )
+    text = text.replace('effort="10"', f'effort="{effort:g}"')
+    return text.replace("</robot>\n", FINGER) if finger else text
+
+
+def _robot_config(tmp_path: Path, urdf_text: str) -> Path:
+    (tmp_path / "arm.urdf").write_text(urdf_text)
+    config = tmp_path / "case.toml"
+    config.write_text(
+        '[robot]\nurdf = "arm.urdf"\ntip_frame = "tip"\nq_start = [0.3, -0.6]\n'
+        "[path]\nend = [0.5, 0.0, 0.1]\n[profile]\nv_max = 0.1\na_max = 0.5\n"
+    )
+    return config
+
+
+def test_a_missing_mesh_is_a_note_and_the_results_are_written(tmp_path):
+    mesh = '<visual><geometry><mesh filename="package://my_robot/meshes/arm.stl"/></geometry>'
+    text = _two_link(finger=True).replace(
+        "</inertial></link>", f"</inertial>{mesh}</visual></link>", 1
+    )
+    result = run_process("--config", str(_robot_config(tmp_path, text)), "--no-still", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert result.stderr == (
+        "note: mesh package://my_robot/meshes/arm.stl of link l1 not found; the link is drawn "
+        "without it (set [robot] package_dirs to the folder holding its package)\n"
+    )
+    written = {p.name for p in (tmp_path / "out").iterdir()}
+    assert {"reactions.csv", "scene.html", "report.md", "summary.json"} <= written
+    header = (tmp_path / "out" / "reactions.csv").read_text().splitlines()[0].split(",")
+    assert header[:3] == ["t_s", "j1_rad", "j2_rad"]  # the finger f mimics j2: no column
+    assert not any(name.startswith(("f_", "gravity_f_")) for name in header)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (
+            ('<mass value="2"/>', '<mass value="-2"/>'),
+            "error: cannot build a model from {urdf}: link l2 has a negative mass (-2 kg); "
+            "masses are >= 0",
+        ),
+        (
+            ('<link name="tip"/>', '<link name="tip">'),
+            "error: cannot build a model from {urdf}: not valid XML at line 15, column 3 "
+            "(mismatched tag)",
+        ),
+        (
+            (
+                '<limit lower="-3" upper="3" effort="10" velocity="1"/></joint>\n  <joint',
+                "</joint>\n  <joint",
+            ),
+            "error: cannot build a model from {urdf}: Joint [j1] is of type REVOLUTE but it does "
+            "not specify limits (The XML stream does not contain a valid URDF model.)",
+        ),
+    ],
+    ids=["negative mass", "broken XML", "urdfdom's own complaint"],
+)
+def test_a_bad_urdf_is_one_line_and_nothing_else(tmp_path, change, message):
+    text = MIMIC.format(kind="revolute")
+    assert change[0] in text
+    config = _robot_config(tmp_path, text.replace(*change))
+    result = run_process("--config", str(config), "--no-still", cwd=tmp_path)
+    assert (result.returncode, result.stdout) == (2, "")
+    assert result.stderr == message.format(urdf=tmp_path / "arm.urdf") + "\n"  # no C++ lines
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_joint_over_its_velocity_limit_warns(tmp_path):
+    # Straight in towards R2: ds3/dt is the tip's speed, 0.5 m/s from t1 = v/a = 0.1 s on,
+    # against s3's URDF limit of 0.1 m/s.
+    config = tmp_path / "fast.toml"
+    config.write_text("[path]\nend = [0.02, 0, 0.125]\n[profile]\nv_max = 0.5\na_max = 5\n")
+    result = run("--config", str(config), "--no-still", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert result.stderr == (
+        "warning: joint s3 moves at up to 0.5 m/s (at t = 0.1 s), over its URDF velocity limit "
+        "of 0.1 m/s; lower v_max and a_max, or check the limit\n"
+    )
+
+
+def test_a_joint_over_its_effort_limit_warns(tmp_path):
+    config = _robot_config(tmp_path, _two_link(effort=1.0))
+    config.write_text(config.read_text() + "[load]\nforce = [0, 0, 0]\n")
+    result = run("--config", str(config), "--no-still", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    (line,) = [s for s in result.stderr.splitlines() if "j1" in s]
+    match = re.fullmatch(
+        r"warning: joint j1 needs (\d+) % of its effort limit \(at t = ([\d.]+) s\): it cannot "
+        r"hold this load; lighten the load or choose a stronger actuator",
+        line,
+    )
+    assert match, line
+    table = read_csv(tmp_path / "out" / "reactions.csv")
+    # At the start, q = (0.3, -0.6): dV/dq1 = g cos(0.3) (1 kg x 0.2 m + 2 kg x 0.55 m).
+    assert table["total_j1_Nm"][0] == pytest.approx(9.81 * np.cos(0.3) * 1.3, rel=1e-12)
+    i = int(np.argmax(np.abs(table["total_j1_Nm"])))
+    assert int(match[1]) == round(100 * abs(table["total_j1_Nm"][i]))  # the limit is 1 N·m
+    assert float(match[2]) == pytest.approx(table["t_s"][i], abs=1e-3)
+
+
+def test_list_robots_prints_every_name_with_joints_and_a_tip(tmp_path):
+    result = run("--list-robots", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert lines[0].split()[:2] == ["name", "joints"]
+    rows = {line.split()[0]: line.split() for line in lines[1:]}
+    assert rows["kinova"][1:4] == ["6", "j2s6s200_end_effector", "arm_up"]
+    assert rows["panda"][1] == "8+1m"
+    assert rows["ur3"][-1] == "ur_description/urdf/ur3_robot.urdf"
+    assert not (tmp_path / "out").exists()

@@ -32,7 +32,7 @@ from rrp_pin.model.visuals import visual_geometry
 if TYPE_CHECKING:
     import pinocchio
 
-__all__ = ["TIP_OFFSET_FRAME", "Robot", "RobotSpec", "load_robot"]
+__all__ = ["TIP_OFFSET_FRAME", "Robot", "RobotSpec", "frame_id", "load_robot"]
 
 Array = NDArray[np.float64]
 
@@ -82,7 +82,7 @@ class Robot(Efforts):
         self.coordinates = JointCoordinates.of(self.model, str(self.urdf_path))
         self._data = self.model.createData()
         frame = TIP_OFFSET_FRAME if self.spec.tip_offset is not None else self.tip_frame
-        self._tip_id = self.model.getFrameId(frame)
+        self._tip_id = frame_id(self.model, frame)
 
     @property
     def joint_names(self) -> tuple[str, ...]:
@@ -154,6 +154,17 @@ def _read(spec: RobotSpec) -> tuple[Path, str, list[Path], robot_start.Posture |
     return path, text, dirs, posture
 
 
+def frame_id(model: pinocchio.Model, name: str) -> int:
+    """The index of frame ``name``: the link's frame when a joint has the same name."""
+    import pinocchio as pin
+
+    kinds = (pin.FrameType.BODY, pin.FrameType.OP_FRAME, pin.FrameType.FIXED_JOINT)
+    for kind in kinds:
+        if model.existFrame(name, kind):
+            return model.getFrameId(name, kind)
+    return model.getFrameId(name)
+
+
 def _build(text: str, source: str) -> pinocchio.Model:
     import pinocchio as pin
 
@@ -169,12 +180,13 @@ def _build(text: str, source: str) -> pinocchio.Model:
 def _add_tip_offset(model: pinocchio.Model, frame_name: str, offset: tuple[float, ...]) -> None:
     import pinocchio as pin
 
-    parent = model.frames[model.getFrameId(frame_name)]
+    parent_id = frame_id(model, frame_name)
+    parent = model.frames[parent_id]
     placement = parent.placement * pin.SE3(np.eye(3), np.array(offset))
     frame = pin.Frame(
         TIP_OFFSET_FRAME,
         parent.parentJoint,
-        model.getFrameId(frame_name),
+        parent_id,
         placement,
         pin.FrameType.OP_FRAME,
     )

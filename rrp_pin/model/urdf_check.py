@@ -10,6 +10,7 @@ joints and the end of the longest chain.
 from __future__ import annotations
 
 import math
+import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 
@@ -34,8 +35,9 @@ def parse_urdf(text: str, source: str) -> ET.Element:
         root = ET.fromstring(text)
     except ET.ParseError as error:
         line, column = error.position
+        what = re.sub(r": line \d+, column \d+$", "", str(error.msg))
         raise ModelBuildError(
-            source, f"not valid XML at line {line}, column {column + 1} ({error.msg})"
+            source, f"not valid XML at line {line}, column {column + 1} ({what})"
         ) from None
     if root.tag != "robot":
         raise ModelBuildError(source, f"the root element is <{root.tag}>, not <robot>")

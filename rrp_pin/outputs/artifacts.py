@@ -96,7 +96,7 @@ def write_artifacts(
         The files and the notes for the user.
     """
     from rrp_pin.outputs.browser import start_still
-    from rrp_pin.outputs.scene import scene_html
+    from rrp_pin.outputs.scene import render_scene
 
     clock = stopwatch or Stopwatch()
     arm = arm or analysis.arm
@@ -109,9 +109,17 @@ def write_artifacts(
         analysis.sizing.check()
     with staged_output(out_dir, optional=[SCENE_PNG]) as staging, contextlib.ExitStack() as jobs:
         with clock.stage("snapshot"):
-            (staging / "scene.html").write_text(scene_html(analysis, arm), encoding="utf-8")
             files = ReportFiles(errata=_errata_link(out_dir))
             still_job = None
+            try:
+                page, scene_notes = render_scene(analysis, arm)
+                (staging / "scene.html").write_text(page, encoding="utf-8")
+                notes += scene_notes
+            except RenderError as error:
+                notes.append(f"{error}; going on without scene.html")
+                names.remove("scene.html")
+                files = replace(files, scene_png=None, scene_note=str(error))
+                still = False
             if still:
                 try:  # Chromium renders on the other core while the plots are drawn
                     still_job = jobs.enter_context(
@@ -119,7 +127,7 @@ def write_artifacts(
                     )
                 except RenderError as error:
                     files = _without_still(files, notes, error)
-            else:
+            elif files.scene_png is not None:
                 files = replace(files, scene_png=None, scene_note="not asked for")
         with clock.stage("plots"):
             save_figures(make_figures(analysis), staging)
