@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import contextlib
-import csv
 import os
 import shutil
 import tempfile
@@ -18,26 +17,38 @@ from rrp_pin.result import Analysis
 __all__ = ["staged_output", "write_reactions_csv"]
 
 
-def _cell(value: object) -> str:
-    if isinstance(value, str):
-        return value
-    if isinstance(value, int | np.integer):
-        return str(int(value))
-    return repr(float(value))  # type: ignore[arg-type]
+_CHUNK_ROWS = 8192  # rows turned into text at a time: bounded memory for long runs
+
+
+def _texts(values: np.ndarray) -> list[str]:
+    """One column's cells: floats in full precision (``repr``), integers and names as such."""
+    if values.dtype.kind in "iu":
+        return [str(v) for v in values.tolist()]
+    if values.dtype.kind in "US":
+        return [_quoted(str(v)) for v in values.tolist()]
+    return [repr(v) for v in values.astype(float).tolist()]
+
+
+def _quoted(text: str) -> str:
+    """A CSV field as the ``csv`` module writes it: quoted only when it has to be."""
+    if any(c in text for c in ',"\r\n'):
+        return '"' + text.replace('"', '""') + '"'
+    return text
 
 
 def write_reactions_csv(analysis: Analysis, path: Path) -> None:
     """Write ``reactions.csv``: a header row, then one row a sample, floats in full precision.
 
     The columns are :meth:`rrp_pin.Analysis.columns`; integers (the ``segment`` column)
-    are written as integers.
+    are written as integers. The text is what :mod:`csv` would write, column by column
+    (a million rows in seconds).
     """
-    columns = analysis.columns()
+    columns = [(header, np.asarray(values)) for header, values in analysis.columns()]
     with path.open("w", newline="", encoding="utf-8") as stream:
-        writer = csv.writer(stream, lineterminator="\n")
-        writer.writerow([header for header, _ in columns])
-        for i in range(len(analysis.t_s)):
-            writer.writerow([_cell(values[i]) for _, values in columns])
+        stream.write(",".join(_quoted(header) for header, _ in columns) + "\n")
+        for start in range(0, len(analysis.t_s), _CHUNK_ROWS):
+            cells = [_texts(values[start : start + _CHUNK_ROWS]) for _, values in columns]
+            stream.write("".join(",".join(row) + "\n" for row in zip(*cells, strict=True)))
 
 
 def _umask() -> int:

@@ -9,7 +9,15 @@ import pinocchio as pin
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from independent import gradient, jacobian, load_urdf, potential_energy, random_configurations
+from independent import (
+    gradient,
+    jacobian,
+    load_urdf,
+    potential_energy,
+    random_configurations,
+    rotation_vector,
+    tip_rotation,
+)
 from independent import tip_position as urdf_tip
 
 import rrp_pin
@@ -209,3 +217,29 @@ def test_property_gravity_is_the_gradient_of_the_potential_energy(arm, data):
     np.testing.assert_allclose(
         arm.gravity_torques(q, g), expected, atol=1e-7 * (1 + np.abs(g).max())
     )
+
+
+def test_a_moment_at_the_tip_does_virtual_work_on_rotations(arm, rng):
+    """tau . dq + M . dtheta = 0: the holding efforts against a moment M on link 3."""
+    robot = load_urdf(arm.urdf)
+    h = 1e-6
+    for q in random_configurations(rng, 20, arm.params.stroke):
+        moment = rng.normal(0, 5, 3)
+        expected = []
+        for i in range(3):
+            dq = np.zeros(3)
+            dq[i] = h
+            turn = rotation_vector(tip_rotation(robot, q - dq), tip_rotation(robot, q + dq))
+            expected.append(-moment @ turn / (2 * h))
+        np.testing.assert_allclose(arm.moment_torques(q, moment), expected, atol=1e-7)
+        # theta1 turns everything about z, theta2 about the arm's horizontal normal, s3 nothing
+        c1, s1 = np.cos(q[0]), np.sin(q[0])
+        closed = [-moment[2], -moment @ np.array([s1, -c1, 0.0]), 0.0]
+        np.testing.assert_allclose(arm.moment_torques(q, moment), closed, atol=1e-12)
+
+
+def test_the_analysis_adds_the_moment_to_the_tip_load(seed_arm):
+    case = rrp_pin.Case(moment_world=(0.0, 0.0, 2.0))
+    with_moment, without = rrp_pin.analyze(case, seed_arm), rrp_pin.analyze(arm=seed_arm)
+    np.testing.assert_allclose(with_moment.force[:, 0], without.force[:, 0] - 2.0, atol=1e-12)
+    np.testing.assert_allclose(with_moment.force[:, 1:], without.force[:, 1:], atol=1e-12)

@@ -163,3 +163,22 @@ def test_a_single_move_has_a_one_row_segment_table(seed_report):
     (_, _, *rows) = _section_tables(seed_report, "Segments")[0]
     assert len(rows) == 1
     assert rows[0][3:9] == ["31.25", "0.0000", "0.4267", "1.9531", "2.3798", "2.3798"]
+
+
+def test_a_long_run_shows_its_first_last_switch_and_peak_rows():
+    from rrp_pin.outputs.report_tables import MAX_TABLE_ROWS, shown_rows
+
+    analysis = rrp_pin.analyze(rrp_pin.Case(rate_hz=400.0))  # 953 samples
+    assert len(analysis.t_s) > MAX_TABLE_ROWS
+    rows = shown_rows(analysis)
+    t = analysis.t_s[rows]
+    segment = analysis.task.segments[0]
+    for switch in segment.switch_times_s:
+        assert np.min(np.abs(t - switch)) < 1e-9
+    for peak in analysis.peaks():
+        assert np.min(np.abs(t - peak.time_s)) == 0.0
+    report = report_markdown(analysis)
+    assert f"{len(rows)} of the {len(analysis.t_s)} samples: the first and the last" in report
+    (_, _, *data) = _section_tables(report, "Data (layout of the report's appendix A.1)")[0]
+    assert [float(r[0]) for r in data] == pytest.approx(np.round(t, 3).tolist())
+    np.testing.assert_array_equal(shown_rows(rrp_pin.analyze()), np.arange(27))

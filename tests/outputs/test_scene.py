@@ -183,3 +183,18 @@ def test_a_task_is_drawn_as_its_polyline_and_played_whole(task_analysis):
     np.testing.assert_allclose(tips[:-1], task_analysis.p_m, atol=1e-15)
     for via in points[1:-1]:
         assert np.min(np.linalg.norm(tips - via, axis=1)) == 0.0  # it stops at every via point
+
+
+def test_a_long_run_is_animated_on_a_few_hundred_key_frames():
+    from rrp_pin.outputs.scene import MAX_KEY_FRAMES, key_frames
+
+    np.testing.assert_array_equal(key_frames(27), np.arange(27))
+    frames = key_frames(100_000)
+    assert len(frames) == MAX_KEY_FRAMES
+    assert (frames[0], frames[-1]) == (0, 99_999)
+    assert np.all(np.diff(frames) > 0)
+    analysis = rrp_pin.analyze(rrp_pin.Case(rate_hz=400.0))  # 953 samples
+    clips, _ = _clips(_commands(scene_html(analysis)))
+    times, tips = _track(clips["/meshcat/force"], ".position")
+    assert len(times) == MAX_KEY_FRAMES + 1  # and the held end
+    np.testing.assert_allclose(tips[:-1], analysis.p_m[key_frames(len(analysis.t_s))], atol=1e-15)
