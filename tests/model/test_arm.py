@@ -220,7 +220,7 @@ def test_property_gravity_is_the_gradient_of_the_potential_energy(arm, data):
 
 
 def test_a_moment_at_the_tip_does_virtual_work_on_rotations(arm, rng):
-    """tau . dq + M . dtheta = 0: the holding efforts against a moment M on link 3."""
+    """Holding efforts against a moment M on link 3: tau . dq + M . dtheta = 0."""
     robot = load_urdf(arm.urdf)
     h = 1e-6
     for q in random_configurations(rng, 20, arm.params.stroke):
