@@ -8,6 +8,9 @@ tip-force parts of the holding efforts (see :mod:`rrp_pin.model.arm` for the con
 
 from __future__ import annotations
 
+import dataclasses
+import itertools
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -25,7 +28,7 @@ from rrp_pin.motion.task import Task
 from rrp_pin.motion.tracking import track_points
 from rrp_pin.result import Analysis
 
-__all__ = ["analyze"]
+__all__ = ["analyze", "fine_times"]
 
 Array = NDArray[np.float64]
 
@@ -87,15 +90,17 @@ def analyze(
         )
     task = case.task()
     workspace.check_task(task, case.arm.d1, case.arm.stroke)
-    t = task.sample_times(case.rate_hz)
-    p = task.point(t)  # on the segments check_task has cleared
-    q = kinematics.ik(p, case.arm.d1)
     warnings = axis_warnings(
         task,
         near_axis_m=near_axis_fraction * case.arm.s3_max,
         velocity_limit_radps=float(arm.model.velocityLimit[0]),
     )
-    return _samples(case, arm, task, t, q, p, warnings)
+
+    def joints(t: Array) -> tuple[Array, Array]:
+        p = task.point(t)  # on the segments check_task has cleared
+        return kinematics.ik(p, case.arm.d1), p
+
+    return _samples(case, arm, task, joints, warnings)
 
 
 def _analyze_robot(case: Case, robot: Arm | Robot | None) -> Analysis:
@@ -105,19 +110,37 @@ def _analyze_robot(case: Case, robot: Arm | Robot | None) -> Analysis:
     elif not isinstance(robot, Robot) or robot.spec != spec:
         raise InvalidValueError("arm", robot, f"a robot loaded for the case's {spec}")
     task = case.task(home_tip_m=robot.fk(robot.q_start))
-    t = task.sample_times(case.rate_hz)
-    p = task.point(t)
-    q = track_points(robot, p, robot.q_start, t)
-    return _samples(case, robot, task, t, q, p, ())
+
+    def joints(t: Array) -> tuple[Array, Array]:
+        p = task.point(t)
+        return track_points(robot, p, robot.q_start, t), p
+
+    return _samples(case, robot, task, joints, ())
+
+
+def fine_times(task: Task, *, per_phase: int = 48, side_s: float = 1e-6) -> Array:
+    """Times [s] that resolve the motion for time integrals: ``per_phase`` in each phase.
+
+    Each acceleration, cruise and deceleration phase of every segment gets
+    ``per_phase`` times from ``side_s`` after its start to ``side_s`` before its end
+    (both sides of each jump of the acceleration), each rest two; plus 0 and T.
+    """
+    times = [np.array([0.0, task.duration_s])]
+    for k, segment in enumerate(task.segments):
+        switches = segment.switch_times_s
+        for start, end in itertools.pairwise(switches):
+            if end - start > 2 * side_s:
+                times.append(np.linspace(start + side_s, end - side_s, per_phase))
+        if k + 1 < len(task.segments) and task.dwell_s > 2 * side_s:
+            times.append(np.array([segment.end_s + side_s, task.segments[k + 1].start_s - side_s]))
+    return np.unique(np.concatenate(times))
 
 
 def _samples(
     case: Case,
     arm: Arm | Robot,
     task: Task,
-    t: Array,
-    q: Array,
-    p: Array,
+    joints: Callable[[Array], tuple[Array, Array]],
     warnings: tuple[str, ...],
 ) -> Analysis:
     if case.dwell_s > 0 and not case.via_m:
@@ -125,19 +148,26 @@ def _samples(
             f"[profile] dwell = {case.dwell_s:g} s has no effect: the tip rests only at via "
             "points, and this path has none ([path] via)",
         )
-    return Analysis(
-        case=case,
-        arm=arm,
-        task=task,
-        joint_names=arm.joint_names,
-        prismatic=arm.prismatic,
-        t_s=t,
-        q=q,
-        p_m=p,
-        gravity=arm.gravity_torques(q, case.gravity_world).reshape(q.shape),
-        force=_tip_load(arm, q, case),
-        path_warnings=warnings,
-    )
+
+    def at(t: Array, fine: Analysis | None) -> Analysis:
+        q, p = joints(t)
+        return Analysis(
+            case=case,
+            arm=arm,
+            task=task,
+            joint_names=arm.joint_names,
+            prismatic=arm.prismatic,
+            t_s=t,
+            q=q,
+            p_m=p,
+            gravity=arm.gravity_torques(q, case.gravity_world).reshape(q.shape),
+            force=_tip_load(arm, q, case),
+            path_warnings=warnings,
+            fine=fine,
+        )
+
+    samples = at(task.sample_times(case.rate_hz), None)  # its errors first, then the fine
+    return dataclasses.replace(samples, fine=at(fine_times(task), None))
 
 
 def _tip_load(arm: Arm | Robot, q: Array, case: Case) -> Array:

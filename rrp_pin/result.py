@@ -18,17 +18,19 @@ from numpy.typing import NDArray
 from rrp_pin import describe
 from rrp_pin.case import Case
 from rrp_pin.design.limit_warnings import effort_warnings, velocity_warnings
+from rrp_pin.design.motor_sizing import MotorSizing, size_motors
+from rrp_pin.design.quasi_static import QuasiStatic, quasi_static
 from rrp_pin.design.sizing import Sizing, size_actuators
 from rrp_pin.errors import MissingExtraError, ResultCheckError
 from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
-from rrp_pin.motion.joint_rates import joint_velocities
+from rrp_pin.motion.joint_rates import joint_accelerations, joint_velocities
 from rrp_pin.motion.task import Task
 
 if TYPE_CHECKING:
     import pandas
 
-__all__ = ["PARTS", "Analysis", "Column", "Peak"]
+__all__ = ["DYNAMIC_PARTS", "PARTS", "Analysis", "Column", "Peak"]
 
 Array = NDArray[np.float64]
 Column = tuple[str, np.ndarray]
@@ -36,6 +38,8 @@ Column = tuple[str, np.ndarray]
 
 PARTS = ("gravity", "force", "total")
 """The parts of the holding efforts, in table order."""
+DYNAMIC_PARTS = ("inertial", "dynamic")
+"""The efforts of the motion: ``M qdd + C qd``, and total + that."""
 
 
 @dataclass(frozen=True)
@@ -90,6 +94,9 @@ class Analysis:
     path_warnings
         One-line warnings about the path that do not stop the analysis (a segment near
         the theta1 axis); :attr:`warnings` adds those about the joints' limits.
+    fine
+        The same motion on a fine grid of times (every phase of every segment, both
+        sides of each jump of the acceleration), for the motors' time integrals.
     """
 
     case: Case
@@ -103,6 +110,7 @@ class Analysis:
     gravity: Array
     force: Array
     path_warnings: tuple[str, ...] = ()
+    fine: Analysis | None = field(default=None, repr=False)
 
     @property
     def total(self) -> Array:
@@ -130,8 +138,39 @@ class Analysis:
         return joint_velocities(self.arm, self.q, self.task.velocity_world(self.t_s))
 
     @functools.cached_property
+    def joint_acceleration(self) -> Array:
+        """Joint accelerations [rad/s^2 or m/s^2], ``J qdd + Jdot qd = a_tip``, ``(N, n)``.
+
+        Where the tip's acceleration jumps, the side of ``accel_mps2``.
+        """
+        tip = self.task.acceleration_world(self.t_s)
+        return joint_accelerations(self.arm, self.q, self.joint_velocity, tip)
+
+    @functools.cached_property
+    def inertial(self) -> Array:
+        """Efforts that move the arm along the path, ``M qdd + C qd`` [N·m or N]."""
+        return self.arm.inertial_torques(self.q, self.joint_velocity, self.joint_acceleration)
+
+    @property
+    def dynamic(self) -> Array:
+        """What the actuators apply to move the arm with the load: total + inertial."""
+        return self.total + self.inertial
+
+    @functools.cached_property
+    def quasi_static(self) -> QuasiStatic:
+        """How far the quasi-static table is off (:func:`rrp_pin.design.quasi_static`)."""
+        return quasi_static(self.joint_names, self.total, self.inertial)
+
+    @functools.cached_property
+    def motors(self) -> MotorSizing:
+        """What each motor must deliver (:func:`rrp_pin.design.motor_sizing.size_motors`)."""
+        fine = self.fine if self.fine is not None else self
+        limits = np.asarray(self.arm.model.velocityLimit, dtype=float)
+        return size_motors(self.joint_names, self, fine, limits)
+
+    @functools.cached_property
     def warnings(self) -> tuple[str, ...]:
-        """Every one-line warning: the path's, then joints over a velocity or effort limit."""
+        """Every one-line warning: the path's, the joints' limits, the quasi-static verdict."""
         skip = ("theta1",) if self.is_rrp else ()  # its speed: the theta1 axis warning
         limits = np.asarray(self.arm.model.velocityLimit, dtype=float)
         return (
@@ -140,6 +179,7 @@ class Analysis:
                 self.joint_names, self.prismatic, self.t_s, self.joint_velocity, limits, skip=skip
             ),
             *effort_warnings(self.joint_names, self.t_s, self.sizing.utilisation),
+            *self.quasi_static.warnings(),
         )
 
     @functools.cached_property
@@ -148,9 +188,9 @@ class Analysis:
         return size_actuators(self)
 
     def peaks(self) -> list[Peak]:
-        """Peak magnitude of every joint's gravity, force and total effort."""
+        """Peak magnitude of every joint's gravity, force, total, inertial and dynamic effort."""
         out = []
-        for part in PARTS:
+        for part in (*PARTS, *DYNAMIC_PARTS):
             series = getattr(self, part)
             for j, name in enumerate(self.joint_names):
                 i = int(np.argmax(np.abs(series[:, j])))
@@ -193,40 +233,11 @@ class Analysis:
     def columns(self) -> list[Column]:
         """The columns of ``reactions.csv`` as ``(header, values)`` pairs, in order.
 
-        ``t_s``, one ``<joint>_rad`` or ``<joint>_m`` per joint, ``x_m, y_m, z_m``, then
-        ``gravity_``, ``force_`` and ``total_<joint>_Nm`` (revolute) or ``_N``
-        (prismatic), then the profile: ``path_s_m`` (along the whole task),
-        ``speed_mps``, ``accel_mps2`` (along the current segment), ``segment`` (1 for the
-        first), then
-        the sizing: ``utilisation_<joint>``, ``worst_utilisation_<joint>`` (worst
-        tip-force direction), ``payload_capacity_kg``, ``margin`` and ``limiting_joint``
-        (a name).
+        See :func:`rrp_pin.table.table_columns`.
         """
-        names, prismatic = self.joint_names, self.prismatic
-        columns: list[Column] = [("t_s", self.t_s)]
-        for j, name in enumerate(names):
-            columns.append((f"{name}_{'m' if prismatic[j] else 'rad'}", self.q[:, j]))
-        columns += [(f"{axis}_m", self.p_m[:, k]) for k, axis in enumerate("xyz")]
-        for part in PARTS:
-            values = getattr(self, part)
-            for j, name in enumerate(names):
-                columns.append((f"{part}_{name}_{'N' if prismatic[j] else 'Nm'}", values[:, j]))
-        task, t, sizing = self.task, self.t_s, self.sizing
-        columns += [
-            ("path_s_m", task.distance(t)),
-            ("speed_mps", task.velocity(t)),
-            ("accel_mps2", task.acceleration(t)),
-            ("segment", self.segment),
-        ]
-        for part in ("utilisation", "worst_utilisation"):
-            values = getattr(sizing, part)
-            columns += [(f"{part}_{name}", values[:, j]) for j, name in enumerate(names)]
-        return [
-            *columns,
-            ("payload_capacity_kg", sizing.payload_kg),
-            ("margin", sizing.margin),
-            ("limiting_joint", np.array([*names, ""])[sizing.limiting_joint]),
-        ]
+        from rrp_pin.table import table_columns
+
+        return table_columns(self)
 
     def to_dataframe(self) -> pandas.DataFrame:
         """The ``reactions.csv`` table as a pandas DataFrame: same columns, same values.

@@ -282,7 +282,7 @@ def test_an_axis_crossing_on_a_later_segment_is_caught_between_samples():
 def test_each_segment_near_the_axis_warns_by_its_number():
     near = ((0.1, 0.005, 0.125), (-0.1, 0.005, 0.125))
     case = rrp_pin.Case(start_m=(0.1, 0.05, 0.125), via_m=near, end_m=(-0.1, 0.05, 0.125))
-    warnings = rrp_pin.analyze(case).warnings
+    warnings = rrp_pin.analyze(case).path_warnings
     assert len(warnings) == 1
     assert warnings[0].startswith("segment 2: the path passes 5 mm from the theta1 axis (at t = ")
 

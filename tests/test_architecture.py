@@ -20,6 +20,7 @@ ANALYSIS = (
     "rrp_pin.config",
     "rrp_pin.analysis",
     "rrp_pin.result",
+    "rrp_pin.table",
 )
 STAGES = (
     ("foundation", FOUNDATION),

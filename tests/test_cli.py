@@ -415,7 +415,7 @@ def test_a_path_near_the_theta1_axis_warns_in_one_line_and_runs(tmp_path):
     config.write_text("[path]\nstart = [0.1, 0.005, 0.125]\nend = [-0.1, 0.005, 0.125]\n")
     result = run("--config", str(config), "--no-still", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
-    assert result.stderr == (
+    assert _not_about_inertia(result.stderr) == (
         "warning: the path passes 5 mm from the theta1 axis (at t = 6.463 s), where theta1 must "
         "turn at up to 3.2 rad/s (at t = 6.463 s; its limit is 1 rad/s): the cause is the path's "
         "position; the efforts hold, but move the path away from the z axis\n"
@@ -584,6 +584,13 @@ def _two_link(effort: float = 10.0, finger: bool = False) -> str:
     return text.replace("</robot>\n", FINGER) if finger else text
 
 
+def _not_about_inertia(stderr: str) -> str:
+    """Stderr without the quasi-static verdict's warnings (tested on their own)."""
+    return "".join(
+        line for line in stderr.splitlines(keepends=True) if "inertial effort" not in line
+    )
+
+
 def _robot_config(tmp_path: Path, urdf_text: str) -> Path:
     (tmp_path / "arm.urdf").write_text(urdf_text)
     config = tmp_path / "case.toml"
@@ -601,7 +608,7 @@ def test_a_missing_mesh_is_a_note_and_the_results_are_written(tmp_path):
     )
     result = run_process("--config", str(_robot_config(tmp_path, text)), "--no-still", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
-    assert result.stderr == (
+    assert _not_about_inertia(result.stderr) == (
         "note: mesh package://my_robot/meshes/arm.stl of link l1 not found; the link is drawn "
         "without it (set [robot] package_dirs to the folder holding its package)\n"
     )
@@ -653,7 +660,7 @@ def test_a_joint_over_its_velocity_limit_warns(tmp_path):
     config.write_text("[path]\nend = [0.02, 0, 0.125]\n[profile]\nv_max = 0.5\na_max = 5\n")
     result = run("--config", str(config), "--no-still", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
-    assert result.stderr == (
+    assert _not_about_inertia(result.stderr) == (
         "warning: joint s3 moves at up to 0.5 m/s (at t = 0.1 s), over its URDF velocity limit "
         "of 0.1 m/s; lower v_max and a_max, or check the limit\n"
     )
@@ -664,7 +671,7 @@ def test_a_joint_over_its_effort_limit_warns(tmp_path):
     config.write_text(config.read_text() + "[load]\nforce = [0, 0, 0]\n")
     result = run("--config", str(config), "--no-still", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
-    (line,) = [s for s in result.stderr.splitlines() if "j1" in s]
+    (line,) = [s for s in result.stderr.splitlines() if s.startswith("warning: joint j1 needs")]
     match = re.fullmatch(
         r"warning: joint j1 needs (\d+) % of its effort limit \(at t = ([\d.]+) s\): it cannot "
         r"hold this load; lighten the load or choose a stronger actuator",

@@ -46,6 +46,17 @@ def test_columns_start_with_the_contract_then_profile_and_sizing(analysis):
         "speed_mps",
         "accel_mps2",
         "segment",
+        "qd_theta1_radps",
+        "qd_theta2_radps",
+        "qd_s3_mps",
+        "qdd_theta1_radps2",
+        "qdd_theta2_radps2",
+        "qdd_s3_mps2",
+        *(
+            f"{part}_{j}_{'N' if j == 's3' else 'Nm'}"
+            for part in ("inertial", "dynamic")
+            for j in JOINTS
+        ),
         *(f"utilisation_{j}" for j in JOINTS),
         *(f"worst_utilisation_{j}" for j in JOINTS),
         "payload_capacity_kg",

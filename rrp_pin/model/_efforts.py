@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rrp_pin._validate import as_batch, as_vector, restore_shape
 from rrp_pin.errors import InvalidValueError
-from rrp_pin.model import statics
+from rrp_pin.model import dynamics, statics
 from rrp_pin.model.coordinates import JointCoordinates
 
 if TYPE_CHECKING:
@@ -40,6 +40,7 @@ class Efforts:
     _data: pinocchio.Data
     _tip_id: int
     _batch: statics.BatchStatics | None = None
+    _batch_dynamics: dynamics.BatchDynamics | None = None
 
     def _configurations(self, q: ArrayLike) -> tuple[Array, bool]:
         """Pinocchio configurations ``(N, nq)`` for joint coordinates, and if one was given."""
@@ -119,6 +120,42 @@ class Efforts:
         self._per_configuration("moment", moment, len(qs))
         each = np.broadcast_to(as_batch("moment", moment)[0], (len(qs), 3))
         out = statics.moment_torques(self.model, self._data, self._tip_id, qs, each)
+        return restore_shape(out, single)
+
+    def inertial_torques(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Array:
+        """Efforts that move the arm, ``M(q) qdd + C(q, qd) qd`` [N·m or N], no gravity.
+
+        Parameters
+        ----------
+        q, qd, qdd
+            Joint values [rad or m], velocities [rad/s or m/s] and accelerations
+            [rad/s^2 or m/s^2], each of shape ``(n,)`` or ``(N, n)``.
+        """
+        qs, single = self._configurations(q)
+        n = self.coordinates.size
+        qds = as_batch("qd", qd, n)[0]
+        qdds = as_batch("qdd", qdd, n)[0]
+        if not qs.shape[0] == qds.shape[0] == qdds.shape[0]:
+            raise InvalidValueError("qd, qdd", f"{len(qds)}, {len(qdds)} rows", f"{len(qs)} rows")
+        if len(qs) >= statics.BATCH_MIN:
+            if self._batch_dynamics is None:
+                self._batch_dynamics = dynamics.BatchDynamics(self.model)
+            out = self._batch_dynamics.inertial_torques(qs, qds, qdds)
+        else:
+            out = dynamics.inertial_torques(self.model, qs, qds, qdds)
+        return restore_shape(out, single)
+
+    def tip_drift(self, q: ArrayLike, qd: ArrayLike) -> Array:
+        """``Jdot(q, qd) qd`` [m/s^2]: the tip's acceleration when ``qdd = 0``, world axes.
+
+        Parameters
+        ----------
+        q, qd
+            Joint values and velocities, shape ``(n,)`` or ``(N, n)``.
+        """
+        qs, single = self._configurations(q)
+        qds = as_batch("qd", qd, self.coordinates.size)[0]
+        out = dynamics.tip_drift(self.model, self._data, self._tip_id, qs, qds)
         return restore_shape(out, single)
 
     @staticmethod

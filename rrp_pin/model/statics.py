@@ -27,6 +27,7 @@ __all__ = [
     "gravity_torques",
     "moment_torques",
     "tip_jacobians",
+    "worker_threads",
 ]
 
 Array = NDArray[np.float64]
@@ -109,7 +110,8 @@ def frame_positions(
     return out
 
 
-def _threads() -> int:
+def worker_threads() -> int:
+    """Cores this process may use (at least 1): the batch paths run on all of them."""
     return max(1, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else 1)
 
 
@@ -135,7 +137,7 @@ class BatchStatics:
     def __init__(self, model: pinocchio.Model, frame_id: int, threads: int | None = None) -> None:
         import pinocchio as pin
 
-        self.threads = threads or _threads()
+        self.threads = threads or worker_threads()
         self._gravity_pool = pin.ModelPool(model, self.threads)
         tip_model = pin.Model(model)
         for j in range(tip_model.njoints):

@@ -227,6 +227,15 @@ class Task:
         """Acceleration along the current segment [m/s^2] at task times ``t_s`` [s]."""
         return self._each(t_s, snap_tol_s, "acceleration")[1]
 
+    def acceleration_world(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> Array:
+        """Tip acceleration [m/s^2], world frame, at task times ``t_s`` [s], ``(..., 3)``.
+
+        At a switch time, the side :meth:`acceleration` gives.
+        """
+        index, a = self._each(t_s, snap_tol_s, "acceleration")
+        directions = np.array([seg.path.direction for seg in self.segments])[index]
+        return a[..., np.newaxis] * directions
+
     def sample_count(
         self, rate_hz: float, *, merge_tol_s: float = 1e-9, max_samples: int = 1_000_000
     ) -> int:

@@ -4,8 +4,10 @@ One JSON object (CONTRACT's schema): ``"case"`` (the inputs in SI, in the config
 so that the file's case can be run again), ``"joints"`` (names in column order),
 ``"peaks"`` (``{part: {joint: {"value", "time_s"}}}``, the signed value at the largest
 magnitude and its first time), ``"files"`` (the names written), ``"effort_limits"``
-(per joint, in use for the sizing; ``null`` for none) and ``"task"`` (its duration, the
-rest at each via point and its segments: end points, length and times).
+(per joint, in use for the sizing; ``null`` for none), ``"task"`` (its duration, the
+rest at each via point and its segments: end points, length and times),
+``"quasi_static"`` (the verdict: each joint's share and the 1 % speed-up) and ``"motors"``
+(what each motor must deliver).
 """
 
 from __future__ import annotations
@@ -16,9 +18,16 @@ from collections.abc import Sequence
 
 from rrp_pin.config import case_as_config
 from rrp_pin.motion.task import Task
-from rrp_pin.result import PARTS, Analysis
+from rrp_pin.result import DYNAMIC_PARTS, PARTS, Analysis
 
-__all__ = ["SUMMARY_JSON", "summary_data", "summary_json", "task_data"]
+__all__ = [
+    "SUMMARY_JSON",
+    "motor_data",
+    "quasi_static_data",
+    "summary_data",
+    "summary_json",
+    "task_data",
+]
 
 SUMMARY_JSON = "summary.json"
 """File name of the summary in the output folder."""
@@ -34,7 +43,7 @@ def summary_data(analysis: Analysis, files: Sequence[str]) -> dict[str, object]:
     files
         Names of the files written into the output folder.
     """
-    peaks: dict[str, dict[str, dict[str, float]]] = {part: {} for part in PARTS}
+    peaks: dict[str, dict[str, dict[str, float]]] = {p: {} for p in (*PARTS, *DYNAMIC_PARTS)}
     for peak in analysis.peaks():
         peaks[peak.part][peak.joint] = {"value": peak.value, "time_s": peak.time_s}
     limits = analysis.sizing.effort_limits
@@ -48,6 +57,57 @@ def summary_data(analysis: Analysis, files: Sequence[str]) -> dict[str, object]:
             for name, limit in zip(analysis.joint_names, limits, strict=True)
         },
         "task": task_data(analysis.task),
+        "quasi_static": quasi_static_data(analysis),
+        "motors": motor_data(analysis),
+    }
+
+
+def _number(value: float) -> float | None:
+    """A JSON number, or ``null`` for NaN and infinity."""
+    return float(value) if math.isfinite(value) else None
+
+
+def quasi_static_data(analysis: Analysis) -> dict[str, object]:
+    """``{"share": {joint: peak |inertial| / peak |total|}, "speedup_1pct": k}`` (CONTRACT).
+
+    Joints with zero total are left out of ``share`` and listed in ``"unloaded_but_moved"``
+    when the motion loads them; ``speedup_1pct`` is ``null`` when nothing has inertia.
+    """
+    verdict = analysis.quasi_static
+    return {
+        "share": {
+            name: float(share)
+            for name, share in zip(analysis.joint_names, verdict.share, strict=True)
+            if math.isfinite(share)
+        },
+        "speedup_1pct": _number(verdict.speedup_1pct),
+        "peak_inertial": dict(
+            zip(analysis.joint_names, verdict.peak_inertial.tolist(), strict=True)
+        ),
+        "unloaded_but_moved": list(verdict.unloaded_but_moved),
+    }
+
+
+def motor_data(analysis: Analysis) -> dict[str, dict[str, float | None]]:
+    """Per joint what its motor must deliver (:class:`rrp_pin.design.motor_sizing.MotorSizing`).
+
+    ``peak_speed`` [rad/s or m/s], ``speed_share`` of the URDF velocity limit (``null``
+    without one), ``peak_effort`` and ``rms_effort`` [N·m or N], ``peak_power_w`` [W],
+    ``energy_j`` (net work) and ``positive_work_j`` [J].
+    """
+    motors = analysis.motors
+    keys = (
+        "peak_speed",
+        "speed_share",
+        "peak_effort",
+        "rms_effort",
+        "peak_power_w",
+        "energy_j",
+        "positive_work_j",
+    )
+    return {
+        name: {key: _number(getattr(motors, key)[j]) for key in keys}
+        for j, name in enumerate(analysis.joint_names)
     }
 
 

@@ -67,4 +67,4 @@ def test_near_or_fast_each_warn_and_say_which_is_the_cause():
         "nearer still would make theta1 swing fast"
     )
     assert approach.warning(near_axis_m=0.001, velocity_limit_radps=10.0) is None
-    assert rrp_pin.analyze(NEAR).warnings == (message,)
+    assert rrp_pin.analyze(NEAR).path_warnings == (message,)

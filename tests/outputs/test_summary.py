@@ -23,7 +23,7 @@ def test_peaks_are_the_tables_largest_magnitudes(seed_out):
     summary = json.loads((seed_out / "summary.json").read_text())
     table = _table(seed_out)
     assert summary["joints"] == ["theta1", "theta2", "s3"]
-    assert set(summary["peaks"]) == {"gravity", "force", "total"}
+    assert set(summary["peaks"]) == {"gravity", "force", "total", "inertial", "dynamic"}
     for part, joints in summary["peaks"].items():
         assert list(joints) == summary["joints"]
         for joint, peak in joints.items():

@@ -1,0 +1,63 @@
+"""The ``reactions.csv`` table of an analysis, column by column.
+
+``t_s``, one ``<joint>_rad`` or ``<joint>_m`` per joint, ``x_m, y_m, z_m``, then
+``gravity_``, ``force_`` and ``total_<joint>_Nm`` (revolute) or ``_N`` (prismatic) (the
+CONTRACT's columns); then the profile: ``path_s_m`` (along the whole task), ``speed_mps``,
+``accel_mps2`` (along the current segment), ``segment`` (1 for the first); then the
+dynamics: ``qd_<joint>_radps`` or ``_mps``, ``qdd_<joint>_radps2`` or ``_mps2``,
+``inertial_`` and ``dynamic_<joint>_Nm`` or ``_N``; then the sizing:
+``utilisation_<joint>``, ``worst_utilisation_<joint>`` (worst tip-force direction),
+``payload_capacity_kg``, ``margin`` and ``limiting_joint`` (a name).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from rrp_pin.result import Analysis, Column
+
+__all__ = ["table_columns"]
+
+_HOLDING = ("gravity", "force", "total")
+_MOTION = ("inertial", "dynamic")
+
+
+def table_columns(analysis: Analysis) -> list[Column]:
+    """The columns of ``reactions.csv`` as ``(header, values)`` pairs, in order."""
+    names, prismatic = analysis.joint_names, analysis.prismatic
+
+    def per_joint(prefix: str, values: np.ndarray, units: tuple[str, str]) -> list[Column]:
+        return [
+            (f"{prefix}_{name}_{units[1] if prismatic[j] else units[0]}", values[:, j])
+            for j, name in enumerate(names)
+        ]
+
+    columns: list[Column] = [("t_s", analysis.t_s)]
+    for j, name in enumerate(names):
+        columns.append((f"{name}_{'m' if prismatic[j] else 'rad'}", analysis.q[:, j]))
+    columns += [(f"{axis}_m", analysis.p_m[:, k]) for k, axis in enumerate("xyz")]
+    for part in _HOLDING:
+        columns += per_joint(part, getattr(analysis, part), ("Nm", "N"))
+    task, t, sizing = analysis.task, analysis.t_s, analysis.sizing
+    columns += [
+        ("path_s_m", task.distance(t)),
+        ("speed_mps", task.velocity(t)),
+        ("accel_mps2", task.acceleration(t)),
+        ("segment", analysis.segment),
+    ]
+    columns += per_joint("qd", analysis.joint_velocity, ("radps", "mps"))
+    columns += per_joint("qdd", analysis.joint_acceleration, ("radps2", "mps2"))
+    for part in _MOTION:
+        columns += per_joint(part, getattr(analysis, part), ("Nm", "N"))
+    for part in ("utilisation", "worst_utilisation"):
+        values = getattr(sizing, part)
+        columns += [(f"{part}_{name}", values[:, j]) for j, name in enumerate(names)]
+    return [
+        *columns,
+        ("payload_capacity_kg", sizing.payload_kg),
+        ("margin", sizing.margin),
+        ("limiting_joint", np.array([*names, ""])[sizing.limiting_joint]),
+    ]
