@@ -7,6 +7,7 @@ N·m for those of other robots, N for prismatic joints. Every number is in SI in
 from __future__ import annotations
 
 import html as html_text
+import math
 from collections.abc import Iterable, Sequence
 from typing import TYPE_CHECKING
 
@@ -28,6 +29,7 @@ __all__ = [
     "peak_table",
     "peak_values",
     "summary",
+    "verdict_line",
 ]
 
 ROUNDING_SI = 1e-9
@@ -143,9 +145,35 @@ def peak_table(analysis: Analysis) -> list[str]:
     return lines
 
 
+def verdict_line(analysis: Analysis) -> str:
+    """The quasi-static verdict in one line: the largest inertial share, the 1 % speed-up."""
+    verdict = analysis.quasi_static
+    shares = [
+        (share, name)
+        for name, share in zip(analysis.joint_names, verdict.share, strict=True)
+        if math.isfinite(share)
+    ]
+    if not shares:
+        return "Dynamics: no joint carries a holding effort"
+    share, name = max(shares)
+    k = verdict.speedup_1pct
+    faster = f"; under 1 % up to {k:.3g}x the speed" if math.isfinite(k) else ""
+    return (
+        f"Dynamics: the inertial efforts reach {100 * share:.2f} % of the holding ones "
+        f"({name}){faster}"
+    )
+
+
 def summary(analysis: Analysis, written: Sequence[str]) -> str:
-    """The whole console summary: case line, peak table and the files written."""
-    return "\n".join([case_line(analysis), *peak_table(analysis), "Wrote " + ", ".join(written)])
+    """The whole console summary: case line, peak table, the verdict and the files."""
+    return "\n".join(
+        [
+            case_line(analysis),
+            *peak_table(analysis),
+            verdict_line(analysis),
+            "Wrote " + ", ".join(written),
+        ]
+    )
 
 
 def _cells(analysis: Analysis) -> list[tuple[str, list[str]]]:

@@ -26,6 +26,8 @@ OUTPUT_FILES = (
     "gravity_efforts.png",
     "total_efforts.png",
     "motion_profile.png",
+    "dynamic_efforts.png",
+    "joint_speeds.png",
     "scene.html",
     "scene.png",
     "report.md",

@@ -1,7 +1,8 @@
 """The report's figures as matplotlib figures (Agg, no screen), in the report's units.
 
 Figures 2.2-2.4 of the seed (efforts under the tip force), 2.5 (under gravity), the totals,
-and 3.2 (the motion profile). Efforts are in N·mm for the RRP arm's revolute joints (N·m
+3.2 (the motion profile), then the holding against the dynamic efforts and the joint speeds
+against their limits. Efforts are in N·mm for the RRP arm's revolute joints (N·m
 for other robots) and N for prismatic ones, lengths in mm, times in s. Every plotted
 series carries a ``gid`` (e.g. ``"force/theta2"``, ``"profile/velocity"``) so that tests
 can find it and compare its data with the table.
@@ -15,6 +16,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from rrp_pin.describe import ROUNDING_SI, effort_scale, effort_symbol
+from rrp_pin.outputs.figure_parts import mark_switch_times, new_figure
+from rrp_pin.outputs.motion_plots import dynamics_figure, speeds_figure
 from rrp_pin.outputs.seed_table import SEED_COLUMNS, is_seed_case, load_appendix
 from rrp_pin.result import Analysis
 
@@ -29,6 +32,8 @@ PLOT_FILES = {
     "gravity": "gravity_efforts.png",
     "total": "total_efforts.png",
     "profile": "motion_profile.png",
+    "dynamics": "dynamic_efforts.png",
+    "speeds": "joint_speeds.png",
 }
 """File name of each figure in the output folder."""
 
@@ -37,77 +42,9 @@ _DENSE_POINTS = 400
 _MAX_MARKED_SAMPLES = 60  # more samples than this are drawn as a plain line
 
 
-def _new_figure(rows: int) -> tuple[Figure, list[Axes]]:
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    height = 2.3 * rows + 1.0
-    figure = Figure(figsize=(8.0, height), dpi=110)
-    FigureCanvasAgg(figure)
-    # Fixed margins [in] instead of a layout engine: half the drawing time, same look.
-    figure.subplots_adjust(
-        left=0.95 / 8.0, right=1 - 0.2 / 8.0, bottom=0.55 / height, top=1 - 0.62 / height
-    )
-    axes = figure.subplots(rows, 1, sharex=True, squeeze=False, gridspec_kw={"hspace": 0.08})[:, 0]
-    return figure, list(axes)
-
-
-def _mark_switch_times(axes: list[Axes], analysis: Analysis) -> None:
-    """Dashed lines at each segment's t1 and t2; for a task, solid lines at its boundaries."""
-    task = analysis.task
-    single = len(task.segments) == 1
-    for ax in axes:
-        for segment in task.segments:
-            start, t1, t2, end = segment.switch_times_s
-            marks = [t1] if segment.profile.is_triangular else [t1, t2]
-            for t in marks:
-                line = ax.axvline(t, color="0.45", linestyle="--", linewidth=0.9)
-                line.set_gid(f"switch/{segment.number}")
-            if not single:
-                for t in (start, end) if task.dwell_s > 0 else (start,):
-                    line = ax.axvline(t, color="0.2", linewidth=1.0)
-                    line.set_gid(f"boundary/{segment.number}")
-        if not single and task.dwell_s > 0:
-            for segment in task.segments[:-1]:
-                ax.axvspan(segment.end_s, segment.end_s + task.dwell_s, color="0.93", zorder=0)
-        ax.grid(True, color="0.9")
-    top = axes[0]
-    if single:
-        profile = task.segments[0].profile
-        labels = [(profile.t1_s, "t1")]
-        if not profile.is_triangular:
-            labels.append((profile.t2_s, "t2"))
-        for t, name in labels:
-            left = t > 0.75 * profile.duration_s  # keep a label near the end inside the axes
-            top.annotate(
-                f"{name} = {t:.3f} s",
-                xy=(t, 1.0),
-                xycoords=("data", "axes fraction"),
-                xytext=(-3 if left else 3, -12),
-                textcoords="offset points",
-                horizontalalignment="right" if left else "left",
-                fontsize=8,
-                color="0.3",
-            )
-    else:
-        for segment in task.segments:
-            top.annotate(
-                f"segment {segment.number}",
-                xy=(0.5 * (segment.start_s + segment.end_s), 1.0),
-                xycoords=("data", "axes fraction"),
-                xytext=(0, -12),
-                textcoords="offset points",
-                horizontalalignment="center",
-                fontsize=8,
-                color="0.2",
-            )
-    axes[-1].set_xlabel("time t (s)")
-    axes[-1].set_xlim(0.0, task.duration_s)
-
-
 def _effort_figure(analysis: Analysis, part: str, joints: list[int], title: str) -> Figure:
     series = getattr(analysis, part)
-    figure, axes = _new_figure(len(joints))
+    figure, axes = new_figure(len(joints))
     for ax, j in zip(axes, joints, strict=True):
         name = analysis.joint_names[j]
         scale, unit = effort_scale(analysis, j)
@@ -121,7 +58,7 @@ def _effort_figure(analysis: Analysis, part: str, joints: list[int], title: str)
             ax.set_ylim(-1.0, 1.0)
     if part in ("gravity", "force") and is_seed_case(analysis):
         _overlay_seed(analysis, part, dict(zip(joints, axes, strict=True)))
-    _mark_switch_times(axes, analysis)
+    mark_switch_times(axes, analysis)
     figure.suptitle(title, fontsize=10)
     return figure
 
@@ -148,7 +85,7 @@ def _profile_figure(analysis: Analysis) -> Figure:
     task = analysis.task
     dense = np.linspace(0.0, task.duration_s, _DENSE_POINTS)
     dense = np.unique(np.concatenate([dense, task.switch_times_s]))
-    figure, axes = _new_figure(3)
+    figure, axes = new_figure(3)
     rows = (
         ("acceleration", task.acceleration, "a (mm/s²)"),
         ("velocity", task.velocity, "v (mm/s)"),
@@ -161,7 +98,7 @@ def _profile_figure(analysis: Analysis) -> Figure:
         dots = ax.plot(analysis.t_s, 1e3 * function(analysis.t_s), "o", markersize=size)[0]
         dots.set_gid(f"profile/{name}/samples")
         ax.set_ylabel(label)
-    _mark_switch_times(axes, analysis)
+    mark_switch_times(axes, analysis)
     limits = (
         f"v_max = {1e3 * task.segments[0].profile.v_max_mps:.4g} mm/s, "
         f"a_max = {1e3 * task.segments[0].profile.a_max_mps2:.4g} mm/s², "
@@ -181,7 +118,7 @@ def _profile_figure(analysis: Analysis) -> Figure:
 
 
 def make_figures(analysis: Analysis, *, zero_tol: float = 1e-12) -> dict[str, Figure]:
-    """Build the four figures of an analysis.
+    """Build the six figures of an analysis.
 
     Parameters
     ----------
@@ -195,7 +132,8 @@ def make_figures(analysis: Analysis, *, zero_tol: float = 1e-12) -> dict[str, Fi
     Returns
     -------
     dict
-        ``"force"``, ``"gravity"``, ``"total"`` and ``"profile"`` figures.
+        ``"force"``, ``"gravity"``, ``"total"``, ``"profile"``, ``"dynamics"`` and
+        ``"speeds"`` figures.
     """
     case = analysis.case
     everyone = list(range(len(analysis.joint_names)))
@@ -222,6 +160,8 @@ def make_figures(analysis: Analysis, *, zero_tol: float = 1e-12) -> dict[str, Fi
             f"Under gravity and the tip force together\n{_CONVENTION} (dV/dq − Jᵀ F)",
         ),
         "profile": _profile_figure(analysis),
+        "dynamics": dynamics_figure(analysis),
+        "speeds": speeds_figure(analysis),
     }
 
 

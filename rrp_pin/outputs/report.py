@@ -1,9 +1,9 @@
 """``report.md``: the analysis as a report a student can hand in, in the seed's units.
 
 Sections: the case, its segments, the sign convention, the peak efforts, the figures, the
-3D still, the table in the layout of the seed's appendix A.1 (plus the poses and totals),
-and for the seed case the comparison with the report, cell by cell, pointing to
-``docs/seed-errata.md``.
+3D still, the sizing, the dynamics (the quasi-static verdict, the motors), the table in
+the layout of the seed's appendix A.1 (plus the poses and totals), and for the seed case
+the comparison with the report, cell by cell, pointing to ``docs/seed-errata.md``.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ from rrp_pin._markdown import fixed, table, vec
 from rrp_pin.describe import effort_decimals, effort_symbol, peak_values
 from rrp_pin.model.params import ArmParams
 from rrp_pin.outputs.plots import PLOT_FILES
+from rrp_pin.outputs.report_dynamics import dynamics_section
 from rrp_pin.outputs.report_tables import data_section, seed_section, sizing_section
 from rrp_pin.outputs.seed_table import is_seed_case
 from rrp_pin.result import Analysis
@@ -25,6 +26,8 @@ _FIGURES = (
     ("gravity", "Holding efforts under gravity only (fig. 2.5)."),
     ("total", "Holding efforts under gravity and the tip force together."),
     ("profile", "The motion profile: acceleration, velocity and displacement (fig. 3.2)."),
+    ("dynamics", "Holding (quasi-static) against dynamic efforts, total + M qdd + C qd."),
+    ("speeds", "Joint speeds along the motion against their URDF velocity limits."),
 )
 
 
@@ -237,6 +240,7 @@ def report_markdown(analysis: Analysis, files: ReportFiles | None = None) -> str
         *_peaks_section(analysis),
         *_figures_section(files),
         *sizing_section(analysis),
+        *dynamics_section(analysis),
         *data_section(analysis),
         *seed_section(analysis, files.errata),
     ]

@@ -1,0 +1,85 @@
+"""What every time-series figure shares: its axes stacked over time, and the switch marks.
+
+Used by :mod:`rrp_pin.outputs.plots` and :mod:`rrp_pin.outputs.motion_plots`.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from rrp_pin.result import Analysis
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+__all__ = ["mark_switch_times", "new_figure"]
+
+
+def new_figure(rows: int) -> tuple[Figure, list[Axes]]:
+    """A figure of ``rows`` axes stacked over one time axis, with fixed margins."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    height = 2.3 * rows + 1.0
+    figure = Figure(figsize=(8.0, height), dpi=110)
+    FigureCanvasAgg(figure)
+    # Fixed margins [in] instead of a layout engine: half the drawing time, same look.
+    figure.subplots_adjust(
+        left=0.95 / 8.0, right=1 - 0.2 / 8.0, bottom=0.55 / height, top=1 - 0.62 / height
+    )
+    axes = figure.subplots(rows, 1, sharex=True, squeeze=False, gridspec_kw={"hspace": 0.08})[:, 0]
+    return figure, list(axes)
+
+
+def mark_switch_times(axes: list[Axes], analysis: Analysis) -> None:
+    """Dashed lines at each segment's t1 and t2; for a task, solid lines at its boundaries."""
+    task = analysis.task
+    single = len(task.segments) == 1
+    for ax in axes:
+        for segment in task.segments:
+            start, t1, t2, end = segment.switch_times_s
+            marks = [t1] if segment.profile.is_triangular else [t1, t2]
+            for t in marks:
+                line = ax.axvline(t, color="0.45", linestyle="--", linewidth=0.9)
+                line.set_gid(f"switch/{segment.number}")
+            if not single:
+                for t in (start, end) if task.dwell_s > 0 else (start,):
+                    line = ax.axvline(t, color="0.2", linewidth=1.0)
+                    line.set_gid(f"boundary/{segment.number}")
+        if not single and task.dwell_s > 0:
+            for segment in task.segments[:-1]:
+                ax.axvspan(segment.end_s, segment.end_s + task.dwell_s, color="0.93", zorder=0)
+        ax.grid(True, color="0.9")
+    top = axes[0]
+    if single:
+        profile = task.segments[0].profile
+        labels = [(profile.t1_s, "t1")]
+        if not profile.is_triangular:
+            labels.append((profile.t2_s, "t2"))
+        for t, name in labels:
+            left = t > 0.75 * profile.duration_s  # keep a label near the end inside the axes
+            top.annotate(
+                f"{name} = {t:.3f} s",
+                xy=(t, 1.0),
+                xycoords=("data", "axes fraction"),
+                xytext=(-3 if left else 3, -12),
+                textcoords="offset points",
+                horizontalalignment="right" if left else "left",
+                fontsize=8,
+                color="0.3",
+            )
+    else:
+        for segment in task.segments:
+            top.annotate(
+                f"segment {segment.number}",
+                xy=(0.5 * (segment.start_s + segment.end_s), 1.0),
+                xycoords=("data", "axes fraction"),
+                xytext=(0, -12),
+                textcoords="offset points",
+                horizontalalignment="center",
+                fontsize=8,
+                color="0.2",
+            )
+    axes[-1].set_xlabel("time t (s)")
+    axes[-1].set_xlim(0.0, task.duration_s)

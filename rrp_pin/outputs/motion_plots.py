@@ -1,0 +1,67 @@
+"""Figures of the motion: holding against dynamic efforts, and joint speeds against limits.
+
+In the report's units (:func:`rrp_pin.describe.effort_scale`); every series carries a
+``gid`` (``"dynamic/theta2"``, ``"speed/s3"``, ``"limit/s3"``) for the tests.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from rrp_pin.describe import effort_scale, effort_symbol
+from rrp_pin.outputs.figure_parts import mark_switch_times, new_figure
+from rrp_pin.result import Analysis
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+__all__ = ["dynamics_figure", "speeds_figure"]
+
+
+def dynamics_figure(analysis: Analysis) -> Figure:
+    """Per joint: the holding (quasi-static) effort and the dynamic one, total + inertial."""
+    joints = list(range(len(analysis.joint_names)))
+    figure, axes = new_figure(len(joints))
+    for ax, j in zip(axes, joints, strict=True):
+        name = analysis.joint_names[j]
+        scale, unit = effort_scale(analysis, j)
+        held = ax.plot(analysis.t_s, scale * analysis.total[:, j], label="holding (quasi-static)")
+        held[0].set_gid(f"total/{name}")
+        moving = ax.plot(
+            analysis.t_s, scale * analysis.dynamic[:, j], linestyle="--", label="dynamic"
+        )
+        moving[0].set_gid(f"dynamic/{name}")
+        ax.set_ylabel(f"{effort_symbol(name)} ({unit})")
+    axes[0].legend(fontsize=8, loc="best")
+    mark_switch_times(axes, analysis)
+    verdict = analysis.quasi_static
+    k = verdict.speedup_1pct
+    figure.suptitle(
+        "Holding against dynamic efforts (total + M qdd + C qd)\n"
+        f"largest inertial share {100 * float(np.nanmax(verdict.share, initial=0.0)):.2f} %; "
+        + (f"1 % at {k:.3g}x the speed" if np.isfinite(k) else "no inertia"),
+        fontsize=10,
+    )
+    return figure
+
+
+def speeds_figure(analysis: Analysis) -> Figure:
+    """Per joint: its speed along the motion, and its URDF velocity limit."""
+    joints = list(range(len(analysis.joint_names)))
+    figure, axes = new_figure(len(joints))
+    limits = np.asarray(analysis.arm.model.velocityLimit, dtype=float)
+    for ax, j in zip(axes, joints, strict=True):
+        name = analysis.joint_names[j]
+        unit = "m/s" if analysis.prismatic[j] else "rad/s"
+        ax.plot(analysis.t_s, analysis.joint_velocity[:, j])[0].set_gid(f"speed/{name}")
+        limit = float(limits[j])
+        if np.isfinite(limit) and limit > 0:
+            for sign in (1.0, -1.0):
+                line = ax.axhline(sign * limit, color="tab:red", linestyle=":", linewidth=1.0)
+                line.set_gid(f"limit/{name}")
+        ax.set_ylabel(f"q̇ {name} ({unit})", fontsize=8)
+    mark_switch_times(axes, analysis)
+    figure.suptitle("Joint speeds along the motion; dotted: the URDF velocity limits", fontsize=10)
+    return figure

@@ -1,0 +1,86 @@
+"""The dynamics section of ``report.md``: how far the quasi-static table is off, the motors.
+
+The verdict per joint (peak holding effort, peak inertial effort ``M qdd + C qd``, their
+ratio), the speed-up at which the largest ratio reaches 1 %, and what each motor must
+deliver: peak speed against its URDF limit, peak and RMS dynamic effort, peak power and
+the energy of the move.
+"""
+
+from __future__ import annotations
+
+import math
+
+from rrp_pin._markdown import fixed, table
+from rrp_pin.describe import effort_decimals, effort_scale, effort_symbol
+from rrp_pin.result import Analysis
+
+__all__ = ["dynamics_section"]
+
+
+def _share(value: float) -> str:
+    return "unloaded" if not math.isfinite(value) else f"{100 * value:.2f} %"
+
+
+def dynamics_section(analysis: Analysis) -> list[str]:
+    """Lines of the report's dynamics section."""
+    verdict, motors = analysis.quasi_static, analysis.motors
+    rows, motor_rows = [], []
+    for j, name in enumerate(analysis.joint_names):
+        scale, unit = effort_scale(analysis, j)
+        decimals = effort_decimals(unit)
+        speed_unit = "m/s" if analysis.prismatic[j] else "rad/s"
+        rows.append(
+            [
+                f"{effort_symbol(name)} ({unit})",
+                fixed(scale * verdict.peak_total[j], decimals),
+                fixed(scale * verdict.peak_inertial[j], decimals),
+                _share(verdict.share[j]),
+            ]
+        )
+        limit_share = motors.speed_share[j]
+        motor_rows.append(
+            [
+                f"{effort_symbol(name)} ({unit})",
+                f"{motors.peak_speed[j]:.4g} {speed_unit}"
+                + ("" if not math.isfinite(limit_share) else f" ({100 * limit_share:.1f} %)"),
+                fixed(scale * motors.peak_effort[j], decimals),
+                fixed(scale * motors.rms_effort[j], decimals),
+                f"{motors.peak_power_w[j]:.4g}",
+                f"{motors.energy_j[j]:.4g}",
+                f"{motors.positive_work_j[j]:.4g}",
+            ]
+        )
+    k = verdict.speedup_1pct
+    speedup = (
+        f"The largest share stays under 1 % up to {k:.3g} times the speed (v_max x k, "
+        f"a_max x k²: the inertial efforts scale by k²)."
+        if math.isfinite(k)
+        else "Nothing moves with inertia: the quasi-static table is exact."
+    )
+    return [
+        "## Dynamics along the path",
+        "",
+        "The holding table assumes the arm at rest. Moving it along the path takes the",
+        "inertial efforts M(q) qdd + C(q, qd) qd on top (Pinocchio's RNEA without gravity, joint",
+        "rates from J qd = v and J qdd + J̇ qd = a); the actuators apply the dynamic effort,",
+        "total + inertial (columns `inertial_` and `dynamic_` of `reactions.csv`).",
+        "",
+        *table(["effort", "peak holding", "peak inertial", "inertial / holding"], rows),
+        speedup,
+        "",
+        "What the motors must deliver (RMS and energy integrated over the whole motion; the",
+        "speed's share of the URDF velocity limit in brackets):",
+        "",
+        *table(
+            [
+                "effort",
+                "peak speed",
+                "peak dynamic (size)",
+                "RMS dynamic",
+                "peak power (W)",
+                "net work (J)",
+                "work delivered (J)",
+            ],
+            motor_rows,
+        ),
+    ]
