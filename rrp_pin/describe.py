@@ -157,7 +157,12 @@ def verdict_line(analysis: Analysis) -> str:
         return "Dynamics: no joint carries a holding effort"
     share, name = max(shares)
     k = verdict.speedup_1pct
-    faster = f"; under 1 % up to {k:.3g}x the speed" if math.isfinite(k) else ""
+    if not math.isfinite(k):
+        faster = ""
+    elif k >= 1:
+        faster = f"; under 1 % up to {k:.3g}x the speed"
+    else:
+        faster = f"; under 1 % only at {k:.3g}x the speed or slower"
     return (
         f"Dynamics: the inertial efforts reach {100 * share:.2f} % of the holding ones "
         f"({name}){faster}"

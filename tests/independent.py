@@ -206,3 +206,65 @@ def task_reference(
 
     switches = [t0 + x for _, _, _, t0, ta, tc in moves for x in (0, ta, ta + tc, 2 * ta + tc)]
     return total, switches, position
+
+
+def _link_frames(robot: yourdfpy.URDF, q: Array) -> dict[str, tuple[float, Array, Array]]:
+    """Mass, centre [m] and world inertia tensor [kg m^2] of every link with a mass, at q."""
+    robot.update_cfg(np.asarray(q, dtype=float))
+    out = {}
+    for name, link in robot.link_map.items():
+        if link.inertial is None or link.inertial.mass == 0:
+            continue
+        origin = np.eye(4) if link.inertial.origin is None else link.inertial.origin
+        pose = robot.get_transform(name, robot.base_link) @ origin
+        rotation = pose[:3, :3]
+        inertia = rotation @ np.asarray(link.inertial.inertia, dtype=float) @ rotation.T
+        out[name] = (link.inertial.mass, pose[:3, 3].copy(), inertia)
+    return out
+
+
+def mass_matrix(robot: yourdfpy.URDF, q: Array, step: float = 1e-5) -> Array:
+    """M(q) from the kinetic energy of the URDF's links: T = 1/2 qd^T M qd.
+
+    Each link's centre velocity and angular velocity come from central differences of
+    yourdfpy's forward kinematics (translation and rotation); its inertia from the URDF.
+    """
+    q = np.asarray(q, dtype=float)
+    n = q.size
+    frames = {k: [] for k in _link_frames(robot, q)}
+    rotations = {k: [] for k in frames}
+    for i in range(n):
+        dq = np.zeros(n)
+        dq[i] = step
+        ahead, behind = _link_frames(robot, q + dq), _link_frames(robot, q - dq)
+        for name in frames:
+            frames[name].append((ahead[name][1] - behind[name][1]) / (2 * step))
+        robot.update_cfg(q + dq)
+        r_ahead = {k: robot.get_transform(k, robot.base_link)[:3, :3].copy() for k in frames}
+        robot.update_cfg(q - dq)
+        r_behind = {k: robot.get_transform(k, robot.base_link)[:3, :3].copy() for k in frames}
+        for name in frames:
+            rotations[name].append(rotation_vector(r_behind[name], r_ahead[name]) / (2 * step))
+    here = _link_frames(robot, q)
+    m = np.zeros((n, n))
+    for name, (mass, _, inertia) in here.items():
+        linear = np.array(frames[name]).T  # (3, n)
+        angular = np.array(rotations[name]).T
+        m += mass * linear.T @ linear + angular.T @ inertia @ angular
+    return m
+
+
+def lagrange_inertial(
+    robot: yourdfpy.URDF, q: Array, qd: Array, qdd: Array, step: float = 1e-3
+) -> Array:
+    """``M qdd + C qd`` by Lagrange: ``d/dt(M qd) - 1/2 d(qd^T M qd)/dq``, M from the URDF."""
+    q, qd, qdd = (np.asarray(x, dtype=float) for x in (q, qd, qdd))
+    n = q.size
+    dm = []
+    for k in range(n):
+        dq = np.zeros(n)
+        dq[k] = step
+        dm.append((mass_matrix(robot, q + dq) - mass_matrix(robot, q - dq)) / (2 * step))
+    m_dot = sum(dm[k] * qd[k] for k in range(n))
+    gradient_term = np.array([qd @ dm[k] @ qd for k in range(n)])
+    return mass_matrix(robot, q) @ qdd + m_dot @ qd - 0.5 * gradient_term

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import html.parser
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas
@@ -31,6 +32,7 @@ CONTRACT_COLUMNS = [
     "total_s3_N",
 ]
 JOINTS = ("theta1", "theta2", "s3")
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
@@ -157,3 +159,108 @@ def test_jupyter_markdown_shows_the_same_peaks(analysis):
     for joint, cells in _expected_cells(analysis).items():
         assert f"| `{joint}` | {' | '.join(cells)} |" in text
     assert "RRP arm d1 = 125 mm" in text.splitlines()[0]
+
+
+def _lagrange_at_samples(analysis: rrp_pin.Analysis, every: int) -> tuple[np.ndarray, np.ndarray]:
+    from independent import lagrange_inertial, load_urdf
+
+    robot = load_urdf(analysis.arm.urdf)
+    rows = np.arange(0, len(analysis.t_s), every)
+    expected = [
+        lagrange_inertial(
+            robot, analysis.q[i], analysis.joint_velocity[i], analysis.joint_acceleration[i]
+        )
+        for i in rows
+    ]
+    return rows, np.array(expected)
+
+
+@pytest.mark.parametrize(
+    ("config", "every", "atol"),
+    [("seed", 3, 1e-9), ("offset", 3, 1e-9), ("ur5", 4, 1e-6)],
+)
+def test_the_dynamics_columns_match_lagranges_equations(config, every, atol):
+    case = {
+        "seed": rrp_pin.seed_case(),
+        "offset": rrp_pin.Case(
+            arm=rrp_pin.ArmParams(d1=0.2, s3_max=0.3, a2=0.04, m1=2.0, m2=1.5, m3=4.0),
+            end_m=(0.2, 0.1, 0.25),
+            v_max_mps=0.1,
+            a_max_mps2=0.3,
+        ),
+        "ur5": rrp_pin.load_config(ROOT / "docs" / "examples" / "ur5.toml"),
+    }[config]
+    analysis = rrp_pin.analyze(case)
+    rows, expected = _lagrange_at_samples(analysis, every)
+    np.testing.assert_allclose(analysis.inertial[rows], expected, atol=atol)
+    table = dict(analysis.columns())
+    for j, name in enumerate(analysis.joint_names):
+        unit = "N" if analysis.prismatic[j] else "Nm"
+        np.testing.assert_array_equal(table[f"inertial_{name}_{unit}"], analysis.inertial[:, j])
+        np.testing.assert_array_equal(
+            table[f"dynamic_{name}_{unit}"], analysis.total[:, j] + analysis.inertial[:, j]
+        )
+
+
+def test_the_seed_case_is_quasi_static_to_0_6_percent():
+    """The issue's independent figure: theta2's inertial effort about 0.6 % of its holding."""
+    analysis = rrp_pin.analyze()
+    _, expected = _lagrange_at_samples(analysis, 1)
+    share = np.max(np.abs(expected[:, 1])) / np.max(np.abs(analysis.total[:, 1]))
+    assert 0.006 < share < 0.007
+    verdict = analysis.quasi_static
+    assert verdict.share[1] == pytest.approx(share, rel=1e-6)
+    assert np.nanargmax(verdict.share) == 1
+    assert verdict.speedup_1pct == pytest.approx(np.sqrt(0.01 / share), rel=1e-6)
+    assert 1.2 < verdict.speedup_1pct < 1.3
+    verdict.check()
+    assert not [w for w in analysis.warnings if "inertial" in w]  # under 5 %
+
+
+@pytest.mark.parametrize("k", [0.5, 1.7, 3.0])
+def test_running_k_times_faster_scales_the_inertial_efforts_by_k_squared(k):
+    base = rrp_pin.analyze(rrp_pin.Case(end_m=(0.1, 0.05, 0.09)))
+    faster = rrp_pin.analyze(
+        rrp_pin.Case(
+            end_m=(0.1, 0.05, 0.09),
+            v_max_mps=0.016 * k,
+            a_max_mps2=0.0375 * k * k,
+            rate_hz=10.0 * k,
+        )
+    )
+    np.testing.assert_allclose(faster.t_s * k, base.t_s, atol=1e-12)
+    np.testing.assert_allclose(faster.q, base.q, atol=1e-12)
+    np.testing.assert_allclose(faster.inertial, k * k * base.inertial, atol=1e-12)
+    np.testing.assert_allclose(
+        faster.quasi_static.share, k * k * base.quasi_static.share, rtol=1e-9
+    )
+    assert faster.quasi_static.speedup_1pct == pytest.approx(base.quasi_static.speedup_1pct / k)
+
+
+@pytest.mark.parametrize("config", ["task", "ur5"])
+def test_actuator_and_tip_force_work_add_up_to_the_change_of_energy(config, task_analysis):
+    """Rest to rest: the actuators' work plus the tip force's is the change of V (T = 0)."""
+    from independent import load_urdf, potential_energy, tip_position
+
+    analysis = (
+        task_analysis
+        if config == "task"
+        else rrp_pin.analyze(ROOT / "docs" / "examples" / "ur5.toml")
+    )
+    fine, force = analysis.fine, np.array(analysis.case.force_world)
+    power = np.sum(fine.joint_velocity * fine.dynamic, axis=1)
+    power += fine.task.velocity_world(fine.t_s) @ force
+    work = float(np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(fine.t_s)))
+    robot = load_urdf(analysis.arm.urdf)
+    g = np.array(analysis.case.gravity_world)
+    change = potential_energy(robot, analysis.q[-1], g) - potential_energy(robot, analysis.q[0], g)
+    frame = "tip" if analysis.is_rrp else analysis.arm.tip_frame
+    np.testing.assert_allclose(
+        tip_position(robot, analysis.q[-1], frame), analysis.p_m[-1], atol=1e-9
+    )
+    assert work == pytest.approx(change, rel=1e-3, abs=1e-5)
+    # The force is constant: its work is F . (end - start) exactly; the motors do the rest.
+    force_work = float(force @ (analysis.p_m[-1] - analysis.p_m[0]))
+    assert np.sum(analysis.motors.energy_j) == pytest.approx(
+        change - force_work, rel=2e-3, abs=2e-4
+    )

@@ -29,10 +29,13 @@ def dynamics_figure(analysis: Analysis) -> Figure:
         scale, unit = effort_scale(analysis, j)
         held = ax.plot(analysis.t_s, scale * analysis.total[:, j], label="holding (quasi-static)")
         held[0].set_gid(f"total/{name}")
-        moving = ax.plot(
-            analysis.t_s, scale * analysis.dynamic[:, j], linestyle="--", label="dynamic"
-        )
+        fine = analysis.fine or analysis  # both sides of each jump of the acceleration
+        moving = ax.plot(fine.t_s, scale * fine.dynamic[:, j], linestyle="--", label="dynamic")
         moving[0].set_gid(f"dynamic/{name}")
+        dots = ax.plot(
+            analysis.t_s, scale * analysis.dynamic[:, j], ".", color=moving[0].get_color()
+        )
+        dots[0].set_gid(f"dynamic/{name}/samples")
         ax.set_ylabel(f"{effort_symbol(name)} ({unit})")
     axes[0].legend(fontsize=8, loc="best")
     mark_switch_times(axes, analysis)
@@ -55,7 +58,8 @@ def speeds_figure(analysis: Analysis) -> Figure:
     for ax, j in zip(axes, joints, strict=True):
         name = analysis.joint_names[j]
         unit = "m/s" if analysis.prismatic[j] else "rad/s"
-        ax.plot(analysis.t_s, analysis.joint_velocity[:, j])[0].set_gid(f"speed/{name}")
+        fine = analysis.fine or analysis
+        ax.plot(fine.t_s, fine.joint_velocity[:, j])[0].set_gid(f"speed/{name}")
         limit = float(limits[j])
         if np.isfinite(limit) and limit > 0:
             for sign in (1.0, -1.0):

@@ -51,12 +51,13 @@ def dynamics_section(analysis: Analysis) -> list[str]:
             ]
         )
     k = verdict.speedup_1pct
-    speedup = (
-        f"The largest share stays under 1 % up to {k:.3g} times the speed (v_max x k, "
-        f"a_max x k²: the inertial efforts scale by k²)."
-        if math.isfinite(k)
-        else "Nothing moves with inertia: the quasi-static table is exact."
-    )
+    if not math.isfinite(k):
+        speedup = "Nothing moves with inertia: the quasi-static table is exact."
+    else:
+        speedup = (
+            f"At k times the speed (v_max k, a_max k²) the inertial efforts scale by exactly "
+            f"k²: the largest share is 1 % at k = {k:.3g}."
+        )
     return [
         "## Dynamics along the path",
         "",

@@ -53,3 +53,26 @@ def test_a_redundant_robot_gets_the_smallest_joint_rates():
     # any other solution adds a null-space motion and is longer
     null = np.linalg.svd(jac)[2][-1]
     assert np.linalg.norm(qd[0]) < np.linalg.norm(qd[0] + 0.1 * null)
+
+
+def test_rrp_joint_accelerations_are_the_second_derivative_of_the_inverse_kinematics(
+    task_analysis,
+):
+    from rrp_pin.motion.joint_rates import joint_accelerations
+
+    task, arm = task_analysis.task, task_analysis.arm
+    inside = np.concatenate(  # away from the jumps of the acceleration
+        [
+            np.linspace(a + 1e-3, b - 1e-3, 50)
+            for s in task.segments
+            for a, b in zip(s.switch_times_s[:-1], s.switch_times_s[1:], strict=True)
+            if b - a > 3e-3
+        ]
+    )
+    h = 1e-4
+    q = _closed_form_joints(task.point(inside), 0.125)
+    ahead = _closed_form_joints(task.point(inside + h), 0.125)
+    behind = _closed_form_joints(task.point(inside - h), 0.125)
+    qd = joint_velocities(arm, q, task.velocity_world(inside))
+    qdd = joint_accelerations(arm, q, qd, task.acceleration_world(inside))
+    np.testing.assert_allclose(qdd, (ahead - 2 * q + behind) / h**2, atol=2e-6)
