@@ -118,7 +118,7 @@ def _analyze_robot(case: Case, robot: Arm | Robot | None) -> Analysis:
     return _samples(case, robot, task, joints, ())
 
 
-def fine_times(task: Task, *, per_phase: int = 48, side_s: float = 1e-6) -> Array:
+def fine_times(task: Task, *, per_phase: int = 128, side_s: float = 1e-6) -> Array:
     """Times [s] that resolve the motion for time integrals: ``per_phase`` in each phase.
 
     Each acceleration, cruise and deceleration phase of every segment gets

@@ -262,5 +262,17 @@ def test_actuator_and_tip_force_work_add_up_to_the_change_of_energy(config, task
     # The force is constant: its work is F . (end - start) exactly; the motors do the rest.
     force_work = float(force @ (analysis.p_m[-1] - analysis.p_m[0]))
     assert np.sum(analysis.motors.energy_j) == pytest.approx(
-        change - force_work, rel=2e-3, abs=2e-4
+        change - force_work, rel=1e-3, abs=1e-5
+    )
+
+
+def test_the_motors_rms_is_the_time_average_of_a_dense_run():
+    """A 5 kHz run's own samples, integrated by the trapezoid rule, give the same RMS."""
+    coarse, dense = rrp_pin.analyze(), rrp_pin.analyze(rrp_pin.Case(rate_hz=5000.0))
+    t = dense.t_s
+    squares = dense.dynamic**2
+    mean = np.sum(0.5 * (squares[1:] + squares[:-1]) * np.diff(t)[:, None], axis=0) / t[-1]
+    np.testing.assert_allclose(coarse.motors.rms_effort, np.sqrt(mean), rtol=2e-5)
+    np.testing.assert_allclose(
+        coarse.motors.peak_speed, np.max(np.abs(dense.joint_velocity), axis=0), rtol=1e-6
     )

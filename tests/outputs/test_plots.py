@@ -210,3 +210,34 @@ def test_a_task_marks_its_segments_rests_and_switch_times(task_analysis, tmp_pat
     lengths = np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))
     for end, length in zip(ends, lengths, strict=True):
         assert y[np.flatnonzero(x == end)[0]] == pytest.approx(1e3 * length, abs=1e-9)
+
+
+def test_dynamics_and_speed_figures_plot_the_table_and_the_urdf_limits(seed_analysis, tmp_path):
+    import xml.etree.ElementTree as ET
+
+    table = _table(seed_analysis, tmp_path)
+    figures = make_figures(seed_analysis)
+    dynamics, speeds = _lines(figures["dynamics"]), _lines(figures["speeds"])
+    limits = {
+        j.get("name"): float(j.find("limit").get("velocity"))
+        for j in ET.fromstring(seed_analysis.arm.urdf).iter("joint")
+        if j.find("limit") is not None
+    }
+    fine = seed_analysis.fine
+    for j, (joint, (scale, unit, _)) in enumerate(UNITS.items()):
+        x, y, _ = dynamics[f"total/{joint}"]
+        np.testing.assert_allclose(y, scale * table[f"total_{joint}_{unit}"], rtol=1e-15)
+        x, y, _ = dynamics[f"dynamic/{joint}/samples"]
+        np.testing.assert_array_equal(x, table["t_s"])
+        np.testing.assert_allclose(y, scale * table[f"dynamic_{joint}_{unit}"], rtol=1e-15)
+        x, y, _ = dynamics[f"dynamic/{joint}"]
+        np.testing.assert_array_equal(x, fine.t_s)
+        assert len(x) > 3 * len(table["t_s"])
+        x, y, _ = speeds[f"speed/{joint}"]
+        np.testing.assert_allclose(y, fine.joint_velocity[:, j], rtol=1e-15)
+        bounds = sorted(
+            float(line.get_ydata()[0])
+            for line in figures["speeds"].axes[j].get_lines()
+            if line.get_gid() == f"limit/{joint}"
+        )
+        assert bounds == [-limits[joint], limits[joint]]

@@ -80,3 +80,34 @@ def test_a_tasks_summary_gives_its_segments_and_runs_again(task_out):
     again = rrp_pin.analyze(parse_config(case)).to_dataframe()
     for name, values in table.items():
         np.testing.assert_allclose(again[name], values, rtol=0, atol=1e-15, err_msg=name)
+
+
+def test_the_quasi_static_verdict_is_the_tables_ratio_of_peaks(seed_out):
+    summary = json.loads((seed_out / "summary.json").read_text())
+    table = _table(seed_out)
+    verdict = summary["quasi_static"]
+    shares = {}
+    for joint in summary["joints"]:
+        unit = "N" if joint == "s3" else "Nm"
+        peak_total = np.max(np.abs(table[f"total_{joint}_{unit}"]))
+        shares[joint] = np.max(np.abs(table[f"inertial_{joint}_{unit}"])) / peak_total
+    assert verdict["share"] == pytest.approx(shares, rel=1e-12)
+    assert verdict["speedup_1pct"] == pytest.approx(np.sqrt(0.01 / max(shares.values())))
+    assert verdict["unloaded_but_moved"] == []
+    motors = summary["motors"]
+    assert list(motors) == summary["joints"]
+    for joint, row in motors.items():
+        unit = "N" if joint == "s3" else "Nm"
+        assert row["peak_effort"] >= np.max(np.abs(table[f"dynamic_{joint}_{unit}"]))
+        assert row["peak_speed"] >= np.max(
+            np.abs(table[f"qd_{joint}_{'mps' if joint == 's3' else 'radps'}"])
+        )
+        assert set(row) == {
+            "peak_speed",
+            "speed_share",
+            "peak_effort",
+            "rms_effort",
+            "peak_power_w",
+            "energy_j",
+            "positive_work_j",
+        }
