@@ -8,7 +8,6 @@ tip-force parts of the holding efforts (see :mod:`rrp_pin.model.arm` for the con
 
 from __future__ import annotations
 
-import dataclasses
 import itertools
 from collections.abc import Callable
 from pathlib import Path
@@ -149,7 +148,7 @@ def _samples(
             "points, and this path has none ([path] via)",
         )
 
-    def at(t: Array, fine: Analysis | None) -> Analysis:
+    def at(t: Array, fine: Callable[[], Analysis] | None) -> Analysis:
         q, p = joints(t)
         return Analysis(
             case=case,
@@ -163,11 +162,10 @@ def _samples(
             gravity=arm.gravity_torques(q, case.gravity_world).reshape(q.shape),
             force=_tip_load(arm, q, case),
             path_warnings=warnings,
-            fine=fine,
+            fine_motion=fine,
         )
 
-    samples = at(task.sample_times(case.rate_hz), None)  # its errors first, then the fine
-    return dataclasses.replace(samples, fine=at(fine_times(task), None))
+    return at(task.sample_times(case.rate_hz), lambda: at(fine_times(task), None))
 
 
 def _tip_load(arm: Arm | Robot, q: Array, case: Case) -> Array:

@@ -118,7 +118,9 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
     with clock.stage("analysis"):
         analysis = analyze(case, arm)
         analysis.check()
-    for warning in analysis.warnings:
+        warnings = analysis.warnings  # the sizing, the dynamics and their verdict
+        analysis.motors.check()
+    for warning in warnings:
         print(f"warning: {warning}", file=sys.stderr)
     written = write_artifacts(
         analysis,

@@ -9,6 +9,7 @@ shows its case and peaks in Jupyter (Markdown and HTML).
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -22,6 +23,7 @@ from rrp_pin.design.motor_sizing import MotorSizing, size_motors
 from rrp_pin.design.quasi_static import QuasiStatic, quasi_static
 from rrp_pin.design.sizing import Sizing, size_actuators
 from rrp_pin.errors import MissingExtraError, ResultCheckError
+from rrp_pin.model import kinematics
 from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
 from rrp_pin.motion.joint_rates import joint_accelerations, joint_velocities
@@ -94,9 +96,10 @@ class Analysis:
     path_warnings
         One-line warnings about the path that do not stop the analysis (a segment near
         the theta1 axis); :attr:`warnings` adds those about the joints' limits.
-    fine
-        The same motion on a fine grid of times (every phase of every segment, both
-        sides of each jump of the acceleration), for the motors' time integrals.
+    fine_motion
+        Makes the same motion on a fine grid of times (every phase of every segment,
+        both sides of each jump of the acceleration), for the motors' time integrals:
+        :attr:`fine`.
     """
 
     case: Case
@@ -110,7 +113,7 @@ class Analysis:
     gravity: Array
     force: Array
     path_warnings: tuple[str, ...] = ()
-    fine: Analysis | None = field(default=None, repr=False)
+    fine_motion: Callable[[], Analysis] | None = field(default=None, repr=False)
 
     @property
     def total(self) -> Array:
@@ -133,18 +136,34 @@ class Analysis:
         return isinstance(self.arm, Arm)
 
     @functools.cached_property
-    def joint_velocity(self) -> Array:
-        """Joint velocities [rad/s or m/s] at the samples, ``J qd = v_tip``, ``(N, n)``."""
-        return joint_velocities(self.arm, self.q, self.task.velocity_world(self.t_s))
+    def _tip_motion(self) -> tuple[Array, Array]:
+        """Tip velocity [m/s] and acceleration [m/s^2], world frame, at the samples."""
+        return self.task.velocity_world(self.t_s), self.task.acceleration_world(self.t_s)
 
     @functools.cached_property
+    def _rates(self) -> tuple[Array, Array]:
+        v, a = self._tip_motion
+        if self.is_rrp:  # the exact derivatives of the closed-form inverse kinematics
+            return kinematics.ik_rates(self.p_m, v, a, self.arm.params.d1)[1:]
+        qd = joint_velocities(self.arm, self.q, v)
+        return qd, joint_accelerations(self.arm, self.q, qd, a)
+
+    @property
+    def joint_velocity(self) -> Array:
+        """Joint velocities [rad/s or m/s] at the samples, ``J qd = v_tip``, ``(N, n)``.
+
+        The RRP arm's are the exact time derivatives of its closed-form inverse
+        kinematics (:func:`rrp_pin.model.kinematics.ik_rates`).
+        """
+        return self._rates[0]
+
+    @property
     def joint_acceleration(self) -> Array:
         """Joint accelerations [rad/s^2 or m/s^2], ``J qdd + Jdot qd = a_tip``, ``(N, n)``.
 
         Where the tip's acceleration jumps, the side of ``accel_mps2``.
         """
-        tip = self.task.acceleration_world(self.t_s)
-        return joint_accelerations(self.arm, self.q, self.joint_velocity, tip)
+        return self._rates[1]
 
     @functools.cached_property
     def inertial(self) -> Array:
@@ -160,6 +179,11 @@ class Analysis:
     def quasi_static(self) -> QuasiStatic:
         """How far the quasi-static table is off (:func:`rrp_pin.design.quasi_static`)."""
         return quasi_static(self.joint_names, self.total, self.inertial)
+
+    @functools.cached_property
+    def fine(self) -> Analysis | None:
+        """The motion on a fine grid (see ``fine_motion``), made when first asked for."""
+        return self.fine_motion() if self.fine_motion is not None else None
 
     @functools.cached_property
     def motors(self) -> MotorSizing:

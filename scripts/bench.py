@@ -1,7 +1,8 @@
-"""Benchmark the batch statics and ``analyze.py``; prints figures measured in this one run.
+"""Benchmark the batch statics and dynamics and ``analyze.py``; figures measured in one run.
 
 The batch API against a per-sample Pinocchio loop and the closed forms, on random
-configurations; then ``analyze.py`` on the seed case, stage by stage.
+configurations; batch inverse dynamics against a per-sample ``rnea`` loop; then
+``analyze.py`` on the seed case, stage by stage.
 
     .venv/bin/python scripts/bench.py [--configs 200000] [--runs 3]
 """
@@ -89,6 +90,38 @@ def bench_statics(count: int) -> None:
     )
 
 
+def _rnea_loop(model, qs: np.ndarray, qds: np.ndarray, qdds: np.ndarray) -> np.ndarray:
+    """What a user writes first: one ``pinocchio.rnea`` call per sample, gravity off."""
+    import pinocchio as pin
+
+    free = pin.Model(model)
+    free.gravity = pin.Motion.Zero()
+    data = free.createData()
+    return np.array([pin.rnea(free, data, q, v, a) for q, v, a in zip(qs, qds, qdds, strict=True)])
+
+
+def bench_dynamics(count: int) -> None:
+    """Time the inertial efforts M qdd + C qd of ``count`` samples: batch against a loop."""
+    import rrp_pin
+
+    arm = rrp_pin.build_arm()
+    rng = np.random.default_rng(20261215)
+    qs, qds, qdds = (
+        _configurations(count),
+        rng.normal(0, 1, (count, 3)),
+        rng.normal(0, 1, (count, 3)),
+    )
+    arm.inertial_torques(qs[:1000], qds[:1000], qdds[:1000])  # the pool, outside the timing
+    t_loop, loop = _timed(_rnea_loop, arm.model, qs, qds, qdds)
+    t_batch, batch = _timed(arm.inertial_torques, qs, qds, qdds)
+    worst = float(np.max(np.abs(batch - loop)))
+    loop_ns, batch_ns = 1e9 * t_loop / count, 1e9 * t_batch / count
+    print(f"inverse dynamics (M qdd + C qd) on {count} random samples of the seed arm:")
+    print(f"  per-sample rnea loop : {loop_ns:8.0f} ns/sample")
+    print(f"  batch API            : {batch_ns:8.0f} ns/sample")
+    print(f"  ratio loop/batch = {loop_ns / batch_ns:.2f}x; largest difference {worst:.1e}")
+
+
 def _analyze_once(out: Path) -> tuple[float, dict[str, float]]:
     start = time.perf_counter()
     done = subprocess.run(
@@ -123,13 +156,14 @@ def bench_analyze(runs: int, warm_ups: int = 1) -> None:
 
 
 def main() -> None:
-    """Run both benchmarks and print their figures."""
+    """Run the benchmarks and print their figures."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--configs", type=int, default=200_000)
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--warm-ups", type=int, default=1, help="untimed runs first (file cache)")
     args = parser.parse_args()
     bench_statics(args.configs)
+    bench_dynamics(args.configs)
     bench_analyze(args.runs, args.warm_ups)
 
 

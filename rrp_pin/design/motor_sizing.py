@@ -75,6 +75,16 @@ class MotorSizing:
     energy_j: Array
     positive_work_j: Array
 
+    def check(self) -> None:
+        """Raise ``ValueError`` if the figures contradict each other.
+
+        The RMS effort never exceeds the peak, nor the net work the work delivered.
+        """
+        if np.any(self.rms_effort > self.peak_effort * (1 + 1e-12) + 1e-15):
+            raise ValueError("an RMS effort above its peak")
+        if np.any(self.energy_j > self.positive_work_j + 1e-12):
+            raise ValueError("a net work above the work delivered")
+
 
 def _integral(t: Array, values: Array) -> Array:
     return np.sum(0.5 * (values[1:] + values[:-1]) * np.diff(t)[:, np.newaxis], axis=0)

@@ -15,6 +15,7 @@ __all__ = [
     "arm_direction",
     "fk",
     "ik",
+    "ik_rates",
     "tip_jacobian",
 ]
 
@@ -68,3 +69,50 @@ def tip_jacobian(q: ArrayLike) -> Array:
     u, du1, du2 = arm_direction(q[..., 0], q[..., 1])
     s3 = q[..., 2, np.newaxis]
     return np.stack([s3 * du1, s3 * du2, u], axis=-1)
+
+
+def ik_rates(p: ArrayLike, v: ArrayLike, a: ArrayLike, d1: float) -> tuple[Array, Array, Array]:
+    """Joints and their first two time derivatives along a tip motion, in closed form.
+
+    With ``r = p - (0, 0, d1) = (x, y, w)``, ``u = hypot(x, y)`` and ``s3 = |r|``:
+    ``theta1 = atan2(y, x)``, ``theta2 = atan2(w, u)``, and for an angle
+    ``atan2(n, d)`` the rates ``(d n' - n d') / (d^2 + n^2)`` and
+    ``(d n'' - n d'') / (d^2 + n^2) - 2 (d n' - n d')(d d' + n n') / (d^2 + n^2)^2``.
+
+    Parameters
+    ----------
+    p, v, a
+        Tip positions [m], velocities [m/s] and accelerations [m/s^2], world frame,
+        shape ``(N, 3)``; off the theta1 axis.
+    d1
+        Height of R2 [m].
+
+    Returns
+    -------
+    tuple
+        ``q`` [rad, rad, m], ``qd`` [rad/s, rad/s, m/s], ``qdd`` [rad/s^2, rad/s^2,
+        m/s^2], each ``(N, 3)``.
+    """
+    r = np.asarray(p, dtype=float) - np.array([0.0, 0.0, d1])
+    v, a = np.asarray(v, dtype=float), np.asarray(a, dtype=float)
+    x, y, w = r.T
+    xd, yd, wd = v.T
+    xdd, ydd, wdd = a.T
+    u = np.hypot(x, y)
+    ud = (x * xd + y * yd) / u
+    udd = (xd**2 + yd**2 + x * xdd + y * ydd) / u - ud**2 / u
+
+    def angle_rates(n, nd, ndd, d, dd, ddd):  # of atan2(n, d)
+        squared = d * d + n * n
+        cross = d * nd - n * dd
+        return cross / squared, (d * ndd - n * ddd) / squared - 2 * cross * (
+            d * dd + n * nd
+        ) / squared**2
+
+    t1d, t1dd = angle_rates(y, yd, ydd, x, xd, xdd)
+    t2d, t2dd = angle_rates(w, wd, wdd, u, ud, udd)
+    s3 = np.linalg.norm(r, axis=1)
+    s3d = np.einsum("ij,ij->i", r, v) / s3
+    s3dd = (np.einsum("ij,ij->i", v, v) + np.einsum("ij,ij->i", r, a)) / s3 - s3d**2 / s3
+    q = np.column_stack([np.arctan2(y, x), np.arctan2(w, u), s3])
+    return q, np.column_stack([t1d, t2d, s3d]), np.column_stack([t1dd, t2dd, s3dd])
