@@ -8,6 +8,7 @@ tip-force parts of the holding efforts (see :mod:`rrp_pin.model.arm` for the con
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from collections.abc import Callable
 from pathlib import Path
@@ -27,7 +28,7 @@ from rrp_pin.motion.task import Task
 from rrp_pin.motion.tracking import track_points
 from rrp_pin.result import Analysis
 
-__all__ = ["analyze", "fine_times"]
+__all__ = ["analyze", "fine_grid"]
 
 Array = NDArray[np.float64]
 
@@ -117,22 +118,36 @@ def _analyze_robot(case: Case, robot: Arm | Robot | None) -> Analysis:
     return _samples(case, robot, task, joints, ())
 
 
-def fine_times(task: Task, *, per_phase: int = 128, side_s: float = 1e-6) -> Array:
-    """Times [s] that resolve the motion for time integrals: ``per_phase`` in each phase.
+def fine_grid(task: Task, *, per_phase: int = 33, side_s: float = 1e-6) -> tuple[Array, Array]:
+    """Times [s] that resolve the motion, and quadrature weights [s] for time integrals.
 
-    Each acceleration, cruise and deceleration phase of every segment gets
-    ``per_phase`` times from ``side_s`` after its start to ``side_s`` before its end
-    (both sides of each jump of the acceleration), each rest two; plus 0 and T.
+    Each acceleration, cruise and deceleration phase of every segment gets ``per_phase``
+    (odd) evenly spaced times from ``side_s`` after its start to ``side_s`` before its
+    end, so both sides of each jump of the acceleration are there, with Simpson's
+    weights (the motion is smooth inside a phase); each rest gets two times; the short
+    gaps between them, and 0 and T, get the trapezoid rule. ``sum(w * f(t))`` is then
+    ``∫ f dt`` over the motion.
     """
-    times = [np.array([0.0, task.duration_s])]
+    count = per_phase + 1 - per_phase % 2
+    simpson = np.ones(count)
+    simpson[1:-1:2], simpson[2:-1:2] = 4.0, 2.0
+    pieces: list[tuple[Array, Array]] = []
     for k, segment in enumerate(task.segments):
-        switches = segment.switch_times_s
-        for start, end in itertools.pairwise(switches):
+        for start, end in itertools.pairwise(segment.switch_times_s):
             if end - start > 2 * side_s:
-                times.append(np.linspace(start + side_s, end - side_s, per_phase))
+                t = np.linspace(start + side_s, end - side_s, count)
+                pieces.append((t, simpson * (t[1] - t[0]) / 3.0))
         if k + 1 < len(task.segments) and task.dwell_s > 2 * side_s:
-            times.append(np.array([segment.end_s + side_s, task.segments[k + 1].start_s - side_s]))
-    return np.unique(np.concatenate(times))
+            t = np.array([segment.end_s + side_s, task.segments[k + 1].start_s - side_s])
+            pieces.append((t, np.full(2, 0.5 * (t[1] - t[0]))))
+    times = np.concatenate([[0.0], *(t for t, _ in pieces), [task.duration_s]])
+    weights = np.concatenate([[0.0], *(w for _, w in pieces), [0.0]])
+    edges = np.cumsum([1, *(len(t) for t, _ in pieces)])  # first index of each next piece
+    for i in edges:  # the trapezoid over the gap before each piece and before T
+        gap = 0.5 * (times[i] - times[i - 1])
+        weights[i - 1] += gap
+        weights[i] += gap
+    return times, weights
 
 
 def _samples(
@@ -165,7 +180,11 @@ def _samples(
             fine_motion=fine,
         )
 
-    return at(task.sample_times(case.rate_hz), lambda: at(fine_times(task), None))
+    def fine() -> Analysis:
+        times, weights = fine_grid(task)
+        return dataclasses.replace(at(times, None), time_weights=weights)
+
+    return at(task.sample_times(case.rate_hz), fine)
 
 
 def _tip_load(arm: Arm | Robot, q: Array, case: Case) -> Array:

@@ -100,6 +100,9 @@ class Analysis:
         Makes the same motion on a fine grid of times (every phase of every segment,
         both sides of each jump of the acceleration), for the motors' time integrals:
         :attr:`fine`.
+    time_weights
+        Quadrature weights [s] of the samples, ``∫ f dt = sum(w f)``, when they are a
+        fine grid (:func:`rrp_pin.analysis.fine_grid`).
     """
 
     case: Case
@@ -114,6 +117,7 @@ class Analysis:
     force: Array
     path_warnings: tuple[str, ...] = ()
     fine_motion: Callable[[], Analysis] | None = field(default=None, repr=False)
+    time_weights: Array | None = field(default=None, repr=False)
 
     @property
     def total(self) -> Array:

@@ -320,3 +320,25 @@ def test_a_robot_task_is_tracked_through_every_point():
         along = np.outer(offset @ segment.path.direction, segment.path.direction)
         assert np.max(np.linalg.norm(offset - along, axis=1)) < 1e-12
     analysis.check()
+
+
+def test_the_fine_grid_integrates_every_phase_exactly_for_cubics(task_analysis):
+    from rrp_pin.analysis import fine_grid
+
+    task = task_analysis.task
+    t, w = fine_grid(task)
+    assert t[0] == 0.0
+    assert t[-1] == task.duration_s
+    assert np.all(np.diff(t) > 0)
+    assert np.sum(w) == pytest.approx(task.duration_s, rel=1e-14)
+    resting = np.zeros(len(t), dtype=bool)
+    for a, b in zip(task.segments[:-1], task.segments[1:], strict=True):
+        resting |= (t > a.end_s) & (t < b.start_s)
+    assert np.sum(resting) == 4  # two times a rest: the efforts are constant there
+    # Simpson is exact for cubics inside each phase; the gaps of 2e-6 s cost O(1e-12).
+    moving = rrp_pin.Task.through(task.points_m, 0.016, 0.0375)  # the same, no rests
+    t, w = fine_grid(moving)
+    assert w @ t**3 == pytest.approx(moving.duration_s**4 / 4, rel=1e-9)
+    for switch in moving.switch_times_s[1:-1]:  # both sides of every jump
+        assert np.any(np.isclose(t, switch - 1e-6, atol=1e-12, rtol=0))
+        assert np.any(np.isclose(t, switch + 1e-6, atol=1e-12, rtol=0))

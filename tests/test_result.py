@@ -250,7 +250,7 @@ def test_actuator_and_tip_force_work_add_up_to_the_change_of_energy(config, task
     fine, force = analysis.fine, np.array(analysis.case.force_world)
     power = np.sum(fine.joint_velocity * fine.dynamic, axis=1)
     power += fine.task.velocity_world(fine.t_s) @ force
-    work = float(np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(fine.t_s)))
+    work = float(fine.time_weights @ power)  # Simpson's rule in each phase
     robot = load_urdf(analysis.arm.urdf)
     g = np.array(analysis.case.gravity_world)
     change = potential_energy(robot, analysis.q[-1], g) - potential_energy(robot, analysis.q[0], g)

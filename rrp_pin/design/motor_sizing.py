@@ -2,7 +2,8 @@
 
 Peaks come from the samples and a fine evaluation of the motion together; the RMS effort
 and the energy are time integrals over the fine evaluation (every phase of every
-segment, both sides of each jump of the acceleration), by the trapezoid rule.
+segment, both sides of each jump of the acceleration), with its quadrature weights
+(Simpson's rule inside each phase) or else the trapezoid rule.
 """
 
 from __future__ import annotations
@@ -26,12 +27,15 @@ class Moving(Protocol):
     ----------
     t_s
         Times [s], increasing.
+    time_weights
+        Quadrature weights [s] of the times (``None``: the trapezoid rule).
     joint_velocity, dynamic
         Joint velocities [rad/s or m/s] and the efforts the actuators apply [N·m or N],
         shape ``(N, n)``.
     """
 
     t_s: Array
+    time_weights: Array | None
 
     @property
     def joint_velocity(self) -> Array:
@@ -86,8 +90,12 @@ class MotorSizing:
             raise ValueError("a net work above the work delivered")
 
 
-def _integral(t: Array, values: Array) -> Array:
-    return np.sum(0.5 * (values[1:] + values[:-1]) * np.diff(t)[:, np.newaxis], axis=0)
+def _integral(motion: Moving, values: Array) -> Array:
+    weights = motion.time_weights
+    if weights is None:
+        t = motion.t_s
+        return np.sum(0.5 * (values[1:] + values[:-1]) * np.diff(t)[:, np.newaxis], axis=0)
+    return weights @ values
 
 
 def size_motors(
@@ -121,8 +129,8 @@ def size_motors(
         peak_speed=peak_speed,
         speed_share=np.where(limited, peak_speed / np.where(limited, limits, 1.0), np.nan),
         peak_effort=np.max(np.abs(efforts), axis=0),
-        rms_effort=np.sqrt(_integral(fine.t_s, fine.dynamic**2) / duration),
+        rms_effort=np.sqrt(np.maximum(_integral(fine, fine.dynamic**2), 0.0) / duration),
         peak_power_w=np.max(np.abs(power), axis=0),
-        energy_j=_integral(fine.t_s, fine_power),
-        positive_work_j=_integral(fine.t_s, np.maximum(fine_power, 0.0)),
+        energy_j=_integral(fine, fine_power),
+        positive_work_j=_integral(fine, np.maximum(fine_power, 0.0)),
     )
