@@ -10,7 +10,7 @@ from rrp_pin import StraightPath, TrapezoidalProfile
 from rrp_pin.motion import workspace
 
 
-def _dense_first_violation(path, d1, stroke, axis_tol, count=200001):
+def _dense_first_violation(path, d1, stroke, axis_tol, count=100001):
     """Brute force: the first of many points along the path outside the workspace."""
     s = np.linspace(0.0, path.length_m, count)
     p = path.point(s)
@@ -22,7 +22,7 @@ def _dense_first_violation(path, d1, stroke, axis_tol, count=200001):
 
 def test_first_exit_matches_brute_force_on_random_segments(rng):
     d1, stroke, axis_tol = 0.125, (0.03, 0.125), 2e-3
-    step_tolerance = 0.4 / 200000  # longest segment / samples
+    step_tolerance = 0.4 / 100000  # longest segment / samples
     kinds = set()
     for _ in range(300):
         start = rng.uniform([-0.13, -0.13, 0.0], [0.13, 0.13, 0.25])

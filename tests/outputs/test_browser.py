@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import colorsys
+import contextlib
 from pathlib import Path
 
 import numpy as np
@@ -38,11 +39,17 @@ def stills(tmp_path_factory, chromium) -> tuple[str, dict[str, Image.Image]]:
     folder = tmp_path_factory.mktemp("browser")
     page = folder / "scene.html"
     page.write_text(scene_html(analysis, arm), encoding="utf-8")
-    images = {}
-    for name, time_s in (("first", 0.0), ("again", 0.0), ("last", analysis.t_s[-1])):
-        png = folder / f"{name}.png"
-        render_still(page, png, time_s=time_s, size_px=SIZE, chromium=chromium)
-        images[name] = Image.open(png).convert("RGB")
+    shots = (("first", 0.0), ("again", 0.0), ("last", analysis.t_s[-1]))
+    with contextlib.ExitStack() as jobs:  # the three renders at once, on both cores
+        started = [
+            jobs.enter_context(
+                start_still(page, folder / f"{name}.png", time_s=t, size_px=SIZE, chromium=chromium)
+            )
+            for name, t in shots
+        ]
+        for job in started:
+            job.wait()
+    images = {name: Image.open(folder / f"{name}.png").convert("RGB") for name, _ in shots}
     return arm.urdf, images
 
 
