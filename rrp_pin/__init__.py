@@ -22,6 +22,8 @@ from rrp_pin.analysis import analyze
 from rrp_pin.case import Case, seed_case
 from rrp_pin.config import load_config
 from rrp_pin.design.envelope import Envelope, envelope
+from rrp_pin.design.motor_sizing import MotorSizing
+from rrp_pin.design.quasi_static import QuasiStatic
 from rrp_pin.design.sizing import Sizing, size_actuators
 from rrp_pin.errors import (
     AxisSingularityError,
@@ -59,7 +61,9 @@ __all__ = [
     "InvalidValueError",
     "MissingExtraError",
     "ModelBuildError",
+    "MotorSizing",
     "Peak",
+    "QuasiStatic",
     "RRPError",
     "RenderError",
     "ResultCheckError",
