@@ -17,16 +17,20 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rrp_pin import describe
+from rrp_pin._sample_motion import SampleMotion
 from rrp_pin.case import Case
-from rrp_pin.design.limit_warnings import effort_warnings, velocity_warnings
+from rrp_pin.design.capacity import Capacity, force_capacity
+from rrp_pin.design.limit_warnings import (
+    effort_warnings,
+    self_holding_warnings,
+    velocity_warnings,
+)
 from rrp_pin.design.motor_sizing import MotorSizing, size_motors
 from rrp_pin.design.quasi_static import QuasiStatic, quasi_static
 from rrp_pin.design.sizing import Sizing, size_actuators
 from rrp_pin.errors import MissingExtraError, ResultCheckError
-from rrp_pin.model import kinematics
 from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
-from rrp_pin.motion.joint_rates import joint_accelerations, joint_velocities
 from rrp_pin.motion.task import Task
 
 if TYPE_CHECKING:
@@ -67,7 +71,7 @@ class Peak:
 
 
 @dataclass(frozen=True, eq=False)
-class Analysis:
+class Analysis(SampleMotion):
     """Samples of one case: times, joints, tip points and holding efforts.
 
     Attributes
@@ -140,49 +144,22 @@ class Analysis:
         return isinstance(self.arm, Arm)
 
     @functools.cached_property
-    def _tip_motion(self) -> tuple[Array, Array]:
-        """Tip velocity [m/s] and acceleration [m/s^2], world frame, at the samples."""
-        return self.task.velocity_world(self.t_s), self.task.acceleration_world(self.t_s)
-
-    @functools.cached_property
-    def _rates(self) -> tuple[Array, Array]:
-        v, a = self._tip_motion
-        if self.is_rrp:  # the exact derivatives of the closed-form inverse kinematics
-            return kinematics.ik_rates(self.p_m, v, a, self.arm.params.d1)[1:]
-        qd = joint_velocities(self.arm, self.q, v)
-        return qd, joint_accelerations(self.arm, self.q, qd, a)
-
-    @property
-    def joint_velocity(self) -> Array:
-        """Joint velocities [rad/s or m/s] at the samples, ``J qd = v_tip``, ``(N, n)``.
-
-        The RRP arm's are the exact time derivatives of its closed-form inverse
-        kinematics (:func:`rrp_pin.model.kinematics.ik_rates`).
-        """
-        return self._rates[0]
-
-    @property
-    def joint_acceleration(self) -> Array:
-        """Joint accelerations [rad/s^2 or m/s^2], ``J qdd + Jdot qd = a_tip``, ``(N, n)``.
-
-        Where the tip's acceleration jumps, the side of ``accel_mps2``.
-        """
-        return self._rates[1]
-
-    @functools.cached_property
-    def inertial(self) -> Array:
-        """Efforts that move the arm along the path, ``M qdd + C qd`` [N·m or N]."""
-        return self.arm.inertial_torques(self.q, self.joint_velocity, self.joint_acceleration)
-
-    @property
-    def dynamic(self) -> Array:
-        """What the actuators apply to move the arm with the load: total + inertial."""
-        return self.total + self.inertial
-
-    @functools.cached_property
     def quasi_static(self) -> QuasiStatic:
         """How far the quasi-static table is off (:func:`rrp_pin.design.quasi_static`)."""
         return quasi_static(self.joint_names, self.total, self.inertial)
+
+    @functools.cached_property
+    def capacity(self) -> Capacity:
+        """Force capability at every sample (:func:`rrp_pin.design.capacity.force_capacity`)."""
+        jacobians = self.arm.tip_jacobian(self.q).reshape(len(self.q), 3, -1)
+        return force_capacity(
+            jacobians,
+            self.gravity,
+            self.inertial,
+            self.sizing.effort_limits,
+            np.array(self.case.force_world),
+            np.array(self.case.gravity_world),
+        )
 
     @functools.cached_property
     def fine(self) -> Analysis | None:
@@ -207,6 +184,9 @@ class Analysis:
                 self.joint_names, self.prismatic, self.t_s, self.joint_velocity, limits, skip=skip
             ),
             *effort_warnings(self.joint_names, self.t_s, self.sizing.utilisation),
+            *self_holding_warnings(
+                self.joint_names, self.t_s, self.gravity, self.sizing.effort_limits
+            ),
             *self.quasi_static.warnings(),
         )
 

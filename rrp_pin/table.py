@@ -7,7 +7,9 @@ CONTRACT's columns); then the profile: ``path_s_m`` (along the whole task), ``sp
 dynamics: ``qd_<joint>_radps`` or ``_mps``, ``qdd_<joint>_radps2`` or ``_mps2``,
 ``inertial_`` and ``dynamic_<joint>_Nm`` or ``_N``; then the sizing:
 ``utilisation_<joint>``, ``worst_utilisation_<joint>`` (worst tip-force direction),
-``payload_capacity_kg``, ``margin`` and ``limiting_joint`` (a name).
+``payload_capacity_kg``, ``margin`` and ``limiting_joint`` (a name); then the force
+capability: ``capacity_along_force_N``, ``capacity_min_N``, ``residual_capacity_min_N``,
+``force_safety_factor`` and the limiting joint of the three capacities.
 """
 
 from __future__ import annotations
@@ -55,9 +57,18 @@ def table_columns(analysis: Analysis) -> list[Column]:
     for part in ("utilisation", "worst_utilisation"):
         values = getattr(sizing, part)
         columns += [(f"{part}_{name}", values[:, j]) for j, name in enumerate(names)]
+    joint_names = np.array([*names, ""])  # index -1: no joint
+    capacity = analysis.capacity
     return [
         *columns,
         ("payload_capacity_kg", sizing.payload_kg),
         ("margin", sizing.margin),
-        ("limiting_joint", np.array([*names, ""])[sizing.limiting_joint]),
+        ("limiting_joint", joint_names[sizing.limiting_joint]),
+        ("capacity_along_force_N", capacity.along_force),
+        ("capacity_min_N", capacity.every_direction),
+        ("residual_capacity_min_N", capacity.residual),
+        ("force_safety_factor", capacity.safety_factor),
+        ("capacity_along_force_joint", joint_names[capacity.along_force_joint]),
+        ("capacity_min_joint", joint_names[capacity.every_direction_joint]),
+        ("residual_capacity_min_joint", joint_names[capacity.residual_joint]),
     ]

@@ -1,7 +1,8 @@
 """Benchmark the batch statics and dynamics and ``analyze.py``; figures measured in one run.
 
 The batch API against a per-sample Pinocchio loop and the closed forms, on random
-configurations; batch inverse dynamics against a per-sample ``rnea`` loop; then
+configurations; batch inverse dynamics against a per-sample ``rnea`` loop; the exact
+force capability of a million poses; then
 ``analyze.py`` on the seed case, stage by stage.
 
     .venv/bin/python scripts/bench.py [--configs 200000] [--runs 3]
@@ -122,6 +123,27 @@ def bench_dynamics(count: int) -> None:
     print(f"  ratio loop/batch = {loop_ns / batch_ns:.2f}x; largest difference {worst:.1e}")
 
 
+def bench_capacity(count: int = 1_000_000) -> None:
+    """Time the exact force capabilities of ``count`` RRP poses (closed-form Jacobians)."""
+    import rrp_pin
+    from rrp_pin.design.capacity import capacity_along, capacity_every_direction
+    from rrp_pin.model import closed_form, kinematics
+
+    params = rrp_pin.ArmParams()
+    qs = _configurations(count)
+    jacobians = kinematics.tip_jacobian(qs)
+    bias = closed_form.gravity_torques(qs, params, GRAVITY)
+    limits = np.array([20.0, 20.0, 100.0])
+    u = FORCE / np.linalg.norm(FORCE)
+    t_every, _ = _timed(capacity_every_direction, jacobians, bias, limits)
+    t_along, _ = _timed(capacity_along, jacobians, bias, limits, u)
+    print(f"force capability of {count} random poses of the seed arm (gravity as the bias):")
+    print(
+        f"  every direction: {t_every:.3f} s, along F: {t_along:.3f} s, together "
+        f"{t_every + t_along:.3f} s ({1e9 * (t_every + t_along) / count:.0f} ns/pose)"
+    )
+
+
 def _analyze_once(out: Path) -> tuple[float, dict[str, float]]:
     start = time.perf_counter()
     done = subprocess.run(
@@ -160,10 +182,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--configs", type=int, default=200_000)
     parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--poses", type=int, default=1_000_000, help="for the capability row")
     parser.add_argument("--warm-ups", type=int, default=1, help="untimed runs first (file cache)")
     args = parser.parse_args()
     bench_statics(args.configs)
     bench_dynamics(args.configs)
+    bench_capacity(args.poses)
     bench_analyze(args.runs, args.warm_ups)
 
 

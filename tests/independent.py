@@ -28,6 +28,7 @@ OUTPUT_FILES = (
     "motion_profile.png",
     "dynamic_efforts.png",
     "joint_speeds.png",
+    "force_capability.png",
     "scene.html",
     "scene.png",
     "report.md",

@@ -16,6 +16,7 @@ PACKAGE = Path(rrp_pin.__file__).parent
 FOUNDATION = ("rrp_pin.errors", "rrp_pin._validate", "rrp_pin._markdown", "rrp_pin.stopwatch")
 ANALYSIS = (
     "rrp_pin.schema",
+    "rrp_pin._sample_motion",
     "rrp_pin.case",
     "rrp_pin.config",
     "rrp_pin.analysis",

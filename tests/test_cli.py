@@ -52,7 +52,7 @@ def read_csv(path: Path) -> dict[str, np.ndarray]:
     with path.open() as stream:
         rows = list(csv.DictReader(stream))
     return {
-        key: np.array([r[key] if key == "limiting_joint" else float(r[key]) for r in rows])
+        key: np.array([r[key] if key.endswith("_joint") else float(r[key]) for r in rows])
         for key in rows[0]
     }
 
@@ -553,7 +553,7 @@ def test_bench_script_prints_its_ratios(tmp_path):
         [
             sys.executable,
             str(ROOT / "scripts" / "bench.py"),
-            *["--configs", "3000", "--runs", "1", "--warm-ups", "0"],
+            *["--configs", "3000", "--runs", "1", "--warm-ups", "0", "--poses", "3000"],
         ],
         cwd=tmp_path,
         capture_output=True,
@@ -564,6 +564,8 @@ def test_bench_script_prints_its_ratios(tmp_path):
     assert re.search(r"ratios: loop/batch = [\d.]+x, batch/closed = [\d.]+x", result.stdout)
     assert re.search(r"largest difference \d\.\de-1[2-9]", result.stdout)
     assert "largest stage: " in result.stdout
+    assert re.search(r"ratio loop/batch = [\d.]+x; largest difference", result.stdout)
+    assert re.search(r"force capability of 3000 random poses", result.stdout)
 
 
 FINGER = """  <link name="finger"><inertial><mass value="0.5"/>
@@ -603,7 +605,7 @@ def _robot_config(tmp_path: Path, urdf_text: str) -> Path:
 
 def test_a_missing_mesh_is_a_note_and_the_results_are_written(tmp_path):
     mesh = '<visual><geometry><mesh filename="package://my_robot/meshes/arm.stl"/></geometry>'
-    text = _two_link(finger=True).replace(
+    text = _two_link(effort=100.0, finger=True).replace(
         "</inertial></link>", f"</inertial>{mesh}</visual></link>", 1
     )
     result = run_process("--config", str(_robot_config(tmp_path, text)), "--no-still", cwd=tmp_path)

@@ -64,6 +64,13 @@ def test_columns_start_with_the_contract_then_profile_and_sizing(analysis):
         "payload_capacity_kg",
         "margin",
         "limiting_joint",
+        "capacity_along_force_N",
+        "capacity_min_N",
+        "residual_capacity_min_N",
+        "force_safety_factor",
+        "capacity_along_force_joint",
+        "capacity_min_joint",
+        "residual_capacity_min_joint",
     ]
 
 

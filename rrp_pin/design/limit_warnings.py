@@ -12,7 +12,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["effort_warnings", "velocity_warnings"]
+__all__ = ["effort_warnings", "self_holding_warnings", "velocity_warnings"]
 
 Array = NDArray[np.float64]
 
@@ -82,5 +82,37 @@ def effort_warnings(joint_names: Sequence[str], t_s: Array, utilisation: Array) 
                 f"joint {name} needs {100 * column[i]:.0f} % of its effort limit (at t = "
                 f"{t_s[i]:.4g} s): it cannot hold this load; lighten the load or choose a "
                 "stronger actuator"
+            )
+    return tuple(out)
+
+
+def self_holding_warnings(
+    joint_names: Sequence[str], t_s: Array, gravity: Array, effort_limits: Array
+) -> tuple[str, ...]:
+    """One line per joint that gravity alone loads past its effort limit.
+
+    The arm cannot hold itself there: no tip force can be held, the capability is 0.
+
+    Parameters
+    ----------
+    joint_names
+        The joints.
+    t_s
+        Sample times [s].
+    gravity
+        Holding efforts against gravity [N·m or N], ``(N, n)``.
+    effort_limits
+        Effort limit of each joint (``inf``: none).
+    """
+    out = []
+    for j, name in enumerate(joint_names):
+        limit = float(effort_limits[j])
+        over = np.abs(gravity[:, j]) > limit
+        if np.isfinite(limit) and np.any(over):
+            i = int(np.argmax(np.abs(gravity[:, j])))
+            out.append(
+                f"joint {name} cannot hold the arm itself: gravity alone needs "
+                f"{100 * abs(gravity[i, j]) / limit:.0f} % of its effort limit (at t = "
+                f"{t_s[i]:.4g} s), so no tip force can be held there (capability 0)"
             )
     return tuple(out)

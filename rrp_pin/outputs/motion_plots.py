@@ -1,4 +1,4 @@
-"""Figures of the motion: holding against dynamic efforts, and joint speeds against limits.
+"""Figures of the motion: dynamic against holding efforts, speeds, force capability.
 
 In the report's units (:func:`rrp_pin.describe.effort_scale`); every series carries a
 ``gid`` (``"dynamic/theta2"``, ``"speed/s3"``, ``"limit/s3"``) for the tests.
@@ -17,7 +17,7 @@ from rrp_pin.result import Analysis
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["dynamics_figure", "speeds_figure"]
+__all__ = ["capacity_figure", "dynamics_figure", "speeds_figure"]
 
 
 def dynamics_figure(analysis: Analysis) -> Figure:
@@ -68,4 +68,32 @@ def speeds_figure(analysis: Analysis) -> Figure:
         ax.set_ylabel(f"q̇ {name} ({unit})", fontsize=8)
     mark_switch_times(axes, analysis)
     figure.suptitle("Joint speeds along the motion; dotted: the URDF velocity limits", fontsize=10)
+    return figure
+
+
+def capacity_figure(analysis: Analysis) -> Figure:
+    """The three force capabilities [N] over time, and the case's force for scale."""
+    capacity = analysis.capacity
+    figure, (ax,) = new_figure(1)
+    series = (
+        ("along_force", capacity.along_force, "along the case's force"),
+        ("min", capacity.every_direction, "in every direction"),
+        ("residual", capacity.residual, "in every direction, while moving (residual)"),
+    )
+    for gid, values, label in series:
+        shown = np.where(np.isfinite(values), values, np.nan)  # unlimited: a gap
+        ax.plot(analysis.t_s, shown, label=label)[0].set_gid(f"capacity/{gid}")
+    force = float(np.linalg.norm(analysis.case.force_world))
+    if force > 0:
+        ax.axhline(force, color="0.3", linestyle=":", linewidth=1.0).set_gid("capacity/force")
+    ax.set_ylabel("tip force held (N)")
+    ax.legend(fontsize=8, loc="best")
+    mark_switch_times([ax], analysis)
+    weakest = int(np.argmin(capacity.every_direction))
+    figure.suptitle(
+        "Force capability: the largest tip force the actuators hold (gravity included)\n"
+        f"weakest in every direction: {capacity.every_direction[weakest]:.4g} N at "
+        f"t = {analysis.t_s[weakest]:.3f} s; dotted: |F| = {force:g} N",
+        fontsize=10,
+    )
     return figure

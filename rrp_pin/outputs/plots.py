@@ -17,7 +17,7 @@ import numpy as np
 
 from rrp_pin.describe import ROUNDING_SI, effort_scale, effort_symbol
 from rrp_pin.outputs.figure_parts import mark_switch_times, new_figure
-from rrp_pin.outputs.motion_plots import dynamics_figure, speeds_figure
+from rrp_pin.outputs.motion_plots import capacity_figure, dynamics_figure, speeds_figure
 from rrp_pin.outputs.seed_table import SEED_COLUMNS, is_seed_case, load_appendix
 from rrp_pin.result import Analysis
 
@@ -34,6 +34,7 @@ PLOT_FILES = {
     "profile": "motion_profile.png",
     "dynamics": "dynamic_efforts.png",
     "speeds": "joint_speeds.png",
+    "capacity": "force_capability.png",
 }
 """File name of each figure in the output folder."""
 
@@ -118,7 +119,7 @@ def _profile_figure(analysis: Analysis) -> Figure:
 
 
 def make_figures(analysis: Analysis, *, zero_tol: float = 1e-12) -> dict[str, Figure]:
-    """Build the six figures of an analysis.
+    """Build the seven figures of an analysis.
 
     Parameters
     ----------
@@ -132,8 +133,8 @@ def make_figures(analysis: Analysis, *, zero_tol: float = 1e-12) -> dict[str, Fi
     Returns
     -------
     dict
-        ``"force"``, ``"gravity"``, ``"total"``, ``"profile"``, ``"dynamics"`` and
-        ``"speeds"`` figures.
+        ``"force"``, ``"gravity"``, ``"total"``, ``"profile"``, ``"dynamics"``,
+        ``"speeds"`` and ``"capacity"`` figures.
     """
     case = analysis.case
     everyone = list(range(len(analysis.joint_names)))
@@ -162,6 +163,7 @@ def make_figures(analysis: Analysis, *, zero_tol: float = 1e-12) -> dict[str, Fi
         "profile": _profile_figure(analysis),
         "dynamics": dynamics_figure(analysis),
         "speeds": speeds_figure(analysis),
+        "capacity": capacity_figure(analysis),
     }
 
 

@@ -14,7 +14,7 @@ from rrp_pin._markdown import fixed, table, vec
 from rrp_pin.describe import effort_decimals, effort_symbol, peak_values
 from rrp_pin.model.params import ArmParams
 from rrp_pin.outputs.plots import PLOT_FILES
-from rrp_pin.outputs.report_dynamics import dynamics_section
+from rrp_pin.outputs.report_dynamics import capacity_section, dynamics_section
 from rrp_pin.outputs.report_tables import data_section, seed_section, sizing_section
 from rrp_pin.outputs.seed_table import is_seed_case
 from rrp_pin.result import Analysis
@@ -28,6 +28,7 @@ _FIGURES = (
     ("profile", "The motion profile: acceleration, velocity and displacement (fig. 3.2)."),
     ("dynamics", "Holding (quasi-static) against dynamic efforts, total + M qdd + C qd."),
     ("speeds", "Joint speeds along the motion against their URDF velocity limits."),
+    ("capacity", "Force capability: the largest tip force held, along F and in every direction."),
 )
 
 
@@ -241,6 +242,7 @@ def report_markdown(analysis: Analysis, files: ReportFiles | None = None) -> str
         *_figures_section(files),
         *sizing_section(analysis),
         *dynamics_section(analysis),
+        *capacity_section(analysis),
         *data_section(analysis),
         *seed_section(analysis, files.errata),
     ]

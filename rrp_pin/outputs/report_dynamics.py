@@ -1,4 +1,4 @@
-"""The dynamics section of ``report.md``: how far the quasi-static table is off, the motors.
+"""The motion's sections of ``report.md``: the quasi-static verdict, motors, capability.
 
 The verdict per joint (peak holding effort, peak inertial effort ``M qdd + C qd``, their
 ratio), the speed-up at which the largest ratio reaches 1 %, and what each motor must
@@ -10,11 +10,13 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from rrp_pin._markdown import fixed, table
 from rrp_pin.describe import effort_decimals, effort_scale, effort_symbol
 from rrp_pin.result import Analysis
 
-__all__ = ["dynamics_section"]
+__all__ = ["capacity_section", "dynamics_section"]
 
 
 def _share(value: float) -> str:
@@ -84,4 +86,44 @@ def dynamics_section(analysis: Analysis) -> list[str]:
             ],
             motor_rows,
         ),
+    ]
+
+
+def _newtons(value: float) -> str:
+    return "unlimited" if not math.isfinite(value) else f"{value:.4g} N"
+
+
+def capacity_section(analysis: Analysis) -> list[str]:
+    """Lines of the report's force capability section: the weakest point of the motion."""
+    capacity, t = analysis.capacity, analysis.t_s
+    names = [*analysis.joint_names, "none"]
+    rows = []
+    for title, values, joints in (
+        ("along the case's force", capacity.along_force, capacity.along_force_joint),
+        ("in every direction", capacity.every_direction, capacity.every_direction_joint),
+        ("in every direction, while moving", capacity.residual, capacity.residual_joint),
+    ):
+        i = int(np.argmin(values))
+        rows.append([title, _newtons(values[i]), f"{t[i]:.3f} s", names[int(joints[i])]])
+    u = ", ".join(f"{c:.4g}" for c in capacity.direction)
+    safety = capacity.safety_factor
+    factor = (
+        ""
+        if np.all(np.isnan(safety))
+        else f" The force's safety factor (capacity along F / |F|) is at least "
+        f"{np.nanmin(safety):.3g}."
+    )
+    return [
+        "## Force capability",
+        "",
+        "The tip forces the actuators can hold, |g(q) − Jᵀ F| ≤ limit joint by joint (limits",
+        "from the URDF or `[limits]`), form a polytope; its size along the case's force",
+        f"(direction ({u})), its smallest size in any direction (the nearest face), and the",
+        "same with the motion's inertial efforts added to gravity (what is left while the",
+        "arm moves). The weakest point of each over the motion:",
+        "",
+        *table(["capability", "smallest", "at", "limiting joint"], rows),
+        f"Per sample in `reactions.csv` (`capacity_along_force_N`, `capacity_min_N`,"
+        f" `residual_capacity_min_N`).{factor}",
+        "",
     ]

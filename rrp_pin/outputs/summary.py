@@ -6,8 +6,8 @@ so that the file's case can be run again), ``"joints"`` (names in column order),
 magnitude and its first time), ``"files"`` (the names written), ``"effort_limits"``
 (per joint, in use for the sizing; ``null`` for none), ``"task"`` (its duration, the
 rest at each via point and its segments: end points, length and times),
-``"quasi_static"`` (the verdict: each joint's share and the 1 % speed-up) and ``"motors"``
-(what each motor must deliver).
+``"quasi_static"`` (the verdict: each joint's share and the 1 % speed-up), ``"motors"``
+(what each motor must deliver) and ``"capacity"`` (the weakest force capabilities).
 """
 
 from __future__ import annotations
@@ -16,12 +16,15 @@ import json
 import math
 from collections.abc import Sequence
 
+import numpy as np
+
 from rrp_pin.config import case_as_config
 from rrp_pin.motion.task import Task
 from rrp_pin.result import DYNAMIC_PARTS, PARTS, Analysis
 
 __all__ = [
     "SUMMARY_JSON",
+    "capacity_data",
     "motor_data",
     "quasi_static_data",
     "summary_data",
@@ -59,7 +62,34 @@ def summary_data(analysis: Analysis, files: Sequence[str]) -> dict[str, object]:
         "task": task_data(analysis.task),
         "quasi_static": quasi_static_data(analysis),
         "motors": motor_data(analysis),
+        "capacity": capacity_data(analysis),
     }
+
+
+def capacity_data(analysis: Analysis) -> dict[str, object]:
+    """The weakest force capabilities along the motion and when (``null`` for unlimited).
+
+    ``"direction"`` (the unit vector capacity along F is measured along), then for
+    ``"along_force_N"``, ``"min_N"`` and ``"residual_min_N"`` the smallest value over the
+    samples, its first time and its limiting joint, and ``"safety_factor_min"``.
+    """
+    capacity = analysis.capacity
+    names = [*analysis.joint_names, None]
+    out: dict[str, object] = {"direction": capacity.direction.tolist()}
+    for key, values, joints in (
+        ("along_force_N", capacity.along_force, capacity.along_force_joint),
+        ("min_N", capacity.every_direction, capacity.every_direction_joint),
+        ("residual_min_N", capacity.residual, capacity.residual_joint),
+    ):
+        i = int(np.argmin(values))
+        out[key] = {
+            "value": _number(values[i]),
+            "time_s": float(analysis.t_s[i]),
+            "joint": names[int(joints[i])],
+        }
+    safety = capacity.safety_factor
+    out["safety_factor_min"] = None if np.all(np.isnan(safety)) else _number(np.nanmin(safety))
+    return out
 
 
 def _number(value: float) -> float | None:

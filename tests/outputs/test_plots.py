@@ -27,7 +27,7 @@ def _table(analysis: rrp_pin.Analysis, folder: Path) -> dict[str, np.ndarray]:
     write_reactions_csv(analysis, path)
     with path.open() as stream:
         rows = list(csv.DictReader(stream))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0] if k != "limiting_joint"}
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0] if not k.endswith("_joint")}
 
 
 def _lines(figure) -> dict[str, tuple[np.ndarray, np.ndarray, object]]:
@@ -241,3 +241,18 @@ def test_dynamics_and_speed_figures_plot_the_table_and_the_urdf_limits(seed_anal
             if line.get_gid() == f"limit/{joint}"
         )
         assert bounds == [-limits[joint], limits[joint]]
+
+
+def test_the_capability_figure_plots_the_table(seed_analysis, tmp_path):
+    table = _table(seed_analysis, tmp_path)
+    lines = _lines(make_figures(seed_analysis)["capacity"])
+    for gid, column in (
+        ("along_force", "capacity_along_force_N"),
+        ("min", "capacity_min_N"),
+        ("residual", "residual_capacity_min_N"),
+    ):
+        x, y, _ = lines[f"capacity/{gid}"]
+        np.testing.assert_array_equal(x, table["t_s"])
+        np.testing.assert_array_equal(y, table[column])
+    _, y, _ = lines["capacity/force"]
+    assert y[0] == pytest.approx(np.sqrt(850.0))

@@ -182,3 +182,16 @@ def test_a_long_run_shows_its_first_last_switch_and_peak_rows():
     (_, _, *data) = _section_tables(report, "Data (layout of the report's appendix A.1)")[0]
     assert [float(r[0]) for r in data] == pytest.approx(np.round(t, 3).tolist())
     np.testing.assert_array_equal(shown_rows(rrp_pin.analyze()), np.arange(27))
+
+
+def test_the_capability_section_gives_the_weakest_points(seed_analysis, seed_report):
+    (_, _, *rows) = _section_tables(seed_report, "Force capability")[0]
+    capacity = seed_analysis.capacity
+    i = int(np.argmin(capacity.every_direction))
+    assert rows[1] == [
+        "in every direction",
+        f"{capacity.every_direction[i]:.4g} N",
+        f"{seed_analysis.t_s[i]:.3f} s",
+        seed_analysis.joint_names[capacity.every_direction_joint[i]],
+    ]
+    assert "![Force capability" in seed_report

@@ -16,7 +16,7 @@ from rrp_pin.config import parse_config
 def _table(folder) -> dict[str, np.ndarray]:
     with (folder / "reactions.csv").open() as stream:
         rows = list(csv.DictReader(stream))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0] if k != "limiting_joint"}
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0] if not k.endswith("_joint")}
 
 
 def test_peaks_are_the_tables_largest_magnitudes(seed_out):
@@ -111,3 +111,27 @@ def test_the_quasi_static_verdict_is_the_tables_ratio_of_peaks(seed_out):
             "energy_j",
             "positive_work_j",
         }
+
+
+def test_the_weakest_capabilities_are_the_tables_minima(seed_out):
+    import csv
+
+    summary = json.loads((seed_out / "summary.json").read_text())["capacity"]
+    table = _table(seed_out)
+    with (seed_out / "reactions.csv").open() as stream:
+        names = {k: [r[k] for r in csv.DictReader(stream)] for k in ("capacity_min_joint",)}
+    for key, column in (
+        ("along_force_N", "capacity_along_force_N"),
+        ("min_N", "capacity_min_N"),
+        ("residual_min_N", "residual_capacity_min_N"),
+    ):
+        i = int(np.argmin(table[column]))
+        assert summary[key]["value"] == table[column][i]
+        assert summary[key]["time_s"] == table["t_s"][i]
+    i = int(np.argmin(table["capacity_min_N"]))
+    assert summary["min_N"]["joint"] == names["capacity_min_joint"][i]
+    force = np.array([15.0, -20.0, 15.0])
+    np.testing.assert_allclose(summary["direction"], force / np.linalg.norm(force))
+    assert summary["safety_factor_min"] == pytest.approx(
+        np.min(table["capacity_along_force_N"]) / np.linalg.norm(force)
+    )

@@ -1,0 +1,109 @@
+"""Force capability against ray casts: feasibility checked joint by joint, no formula shared."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from independent import random_configurations
+
+import rrp_pin
+from rrp_pin.design.capacity import capacity_along, capacity_every_direction
+from rrp_pin.model import kinematics
+
+LIMITS = np.array([20.0, 20.0, 100.0])  # the seed URDF's effort limits
+
+
+def _holds(jac: np.ndarray, bias: np.ndarray, limits: np.ndarray, force: np.ndarray) -> bool:
+    return bool(np.all(np.abs(bias - jac.T @ force) <= limits * (1 + 1e-12)))
+
+
+def _ray(jac, bias, limits, u, top=1e7) -> float:
+    """Bisection on the largest a with the force a u held (the polytope is convex)."""
+    if not _holds(jac, bias, limits, np.zeros(3)):
+        return 0.0
+    if _holds(jac, bias, limits, top * u):
+        return np.inf
+    lo, hi = 0.0, top
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if _holds(jac, bias, limits, mid * u) else (lo, mid)
+    return lo
+
+
+def test_ray_casts_never_beat_the_exact_capacities_and_come_within_1e_3(seed_arm, rng):
+    qs = random_configurations(rng, 4, (0.02, 0.125))
+    jacobians = kinematics.tip_jacobian(qs)
+    bias = seed_arm.gravity_torques(qs)
+    directions = rng.normal(size=(10_000, 3))
+    directions /= np.linalg.norm(directions, axis=1)[:, None]
+    every, _ = capacity_every_direction(jacobians, bias, LIMITS)
+    for k in range(len(qs)):
+        jac, b = jacobians[k], bias[k]
+        # every direction: the ray lengths, vectorised over directions by the same bisection
+        lo, hi = np.zeros(len(directions)), np.full(len(directions), 1e4)
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            ok = np.all(np.abs(b - mid[:, None] * (directions @ jac)) <= LIMITS, axis=1)
+            lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
+        assert np.min(lo) >= every[k] * (1 - 1e-9)
+        assert np.min(lo) <= every[k] * (1 + 1e-3)
+        for u in directions[:20]:
+            along, _ = capacity_along(jacobians[k : k + 1], bias[k : k + 1], LIMITS, u)
+            assert along[0] == pytest.approx(_ray(jac, b, LIMITS, u), rel=1e-9)
+
+
+def test_at_capacity_along_f_the_limiting_joint_is_exactly_at_its_limit(seed_arm, rng):
+    qs = random_configurations(rng, 50, (0.02, 0.125))
+    jacobians, bias = kinematics.tip_jacobian(qs), seed_arm.gravity_torques(qs)
+    u = np.array([15.0, -20.0, 15.0]) / np.linalg.norm([15.0, -20.0, 15.0])
+    along, joint = capacity_along(jacobians, bias, LIMITS, u)
+    for k in range(len(qs)):
+        efforts = bias[k] - jacobians[k].T @ (along[k] * u)
+        assert abs(efforts[joint[k]]) == pytest.approx(LIMITS[joint[k]], rel=1e-12)
+        assert np.all(np.abs(efforts) <= LIMITS * (1 + 1e-12))
+
+
+def test_a_singular_pose_leaves_directions_unlimited_not_garbage():
+    q = np.array([[0.3, 0.2, 0.0]])  # s3 = 0: the tip on R2, theta1 and theta2 feel nothing
+    jacobians, bias = kinematics.tip_jacobian(q), np.zeros((1, 3))
+    np.testing.assert_allclose(jacobians[0][:, :2], 0.0, atol=1e-15)
+    every, joint = capacity_every_direction(jacobians, bias, LIMITS)
+    assert (every[0], joint[0]) == (100.0, 2)  # s3 alone: its limit over |J_s3| = 1
+    arm_axis = jacobians[0][:, 2]
+    across = np.cross(arm_axis, [0.0, 0.0, 1.0])
+    across /= np.linalg.norm(across)
+    along, joint = capacity_along(jacobians, bias, LIMITS, across)
+    assert (along[0], joint[0]) == (np.inf, -1)  # no joint limits a push across the arm
+
+
+def test_gravity_over_a_limit_means_the_arm_cannot_hold_itself():
+    case = rrp_pin.Case(effort_limits=(20.0, 1.0, 100.0))  # theta2 needs 1.84 N·m at home
+    analysis = rrp_pin.analyze(case)
+    capacity = analysis.capacity
+    assert capacity.every_direction[0] == 0.0
+    assert capacity.along_force[0] == 0.0
+    assert analysis.joint_names[capacity.every_direction_joint[0]] == "theta2"
+    (line,) = [w for w in analysis.warnings if "cannot hold the arm itself" in w]
+    assert line.startswith("joint theta2 cannot hold the arm itself: gravity alone needs 184 %")
+
+
+def test_the_analysis_capacities_are_the_seed_by_hand():
+    capacity = rrp_pin.analyze().capacity
+    # At home J = [[0, 0, 1], [0, 0.125, 0], [0, 0, 0]]ᵀ rows: theta1 (0, 0.125, 0),
+    # theta2 (0, 0, 0.125), s3 (1, 0, 0); gravity (0, 1.839375, 0).
+    assert capacity.every_direction[0] == pytest.approx(
+        min(20 / 0.125, (20 - 1.839375) / 0.125, 100.0)
+    )
+    u = capacity.direction
+    np.testing.assert_allclose(u, np.array([15.0, -20.0, 15.0]) / np.sqrt(850.0))
+    assert capacity.along_force[0] == pytest.approx(100.0 / u[0])  # s3 first
+    assert capacity.safety_factor[0] == pytest.approx(100.0 / u[0] / np.sqrt(850.0))
+
+
+def test_at_rest_the_residual_capability_is_the_holding_one(task_analysis):
+    capacity = task_analysis.capacity
+    resting = np.all(task_analysis.inertial == 0.0, axis=1)
+    assert np.count_nonzero(resting) >= 10  # the two 0.5 s rests
+    np.testing.assert_array_equal(capacity.residual[resting], capacity.every_direction[resting])
+    moving = ~resting
+    assert np.any(capacity.residual[moving] != capacity.every_direction[moving])
