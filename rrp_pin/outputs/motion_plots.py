@@ -93,7 +93,7 @@ def capacity_figure(analysis: Analysis) -> Figure:
     figure.suptitle(
         "Force capability: the largest tip force the actuators hold (gravity included)\n"
         f"weakest in every direction: {capacity.every_direction[weakest]:.4g} N at "
-        f"t = {analysis.t_s[weakest]:.3f} s; dotted: |F| = {force:g} N",
+        f"t = {analysis.t_s[weakest]:.3f} s; dotted: |F| = {force:.4g} N",
         fontsize=10,
     )
     return figure
