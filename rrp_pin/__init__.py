@@ -21,8 +21,10 @@ the package loads neither Pinocchio, matplotlib nor meshcat.
 from rrp_pin.analysis import analyze
 from rrp_pin.case import Case, seed_case
 from rrp_pin.config import load_config
+from rrp_pin.design.capacity import Capacity
 from rrp_pin.design.envelope import Envelope, envelope
 from rrp_pin.design.motor_sizing import MotorSizing
+from rrp_pin.design.polytope import ForcePolytope
 from rrp_pin.design.quasi_static import QuasiStatic
 from rrp_pin.design.sizing import Sizing, size_actuators
 from rrp_pin.errors import (
@@ -55,9 +57,11 @@ __all__ = [
     "Arm",
     "ArmParams",
     "AxisSingularityError",
+    "Capacity",
     "Case",
     "ConfigError",
     "Envelope",
+    "ForcePolytope",
     "InvalidValueError",
     "MissingExtraError",
     "ModelBuildError",

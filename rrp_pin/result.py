@@ -26,6 +26,7 @@ from rrp_pin.design.limit_warnings import (
     velocity_warnings,
 )
 from rrp_pin.design.motor_sizing import MotorSizing, size_motors
+from rrp_pin.design.polytope import ForcePolytope, force_polytopes
 from rrp_pin.design.quasi_static import QuasiStatic, quasi_static
 from rrp_pin.design.sizing import Sizing, size_actuators
 from rrp_pin.errors import MissingExtraError, ResultCheckError
@@ -160,6 +161,12 @@ class Analysis(SampleMotion):
             np.array(self.case.force_world),
             np.array(self.case.gravity_world),
         )
+
+    @functools.cached_property
+    def polytopes(self) -> list[ForcePolytope]:
+        """The force polytope (vertices, faces) at every sample, gravity as the bias."""
+        jacobians = self.arm.tip_jacobian(self.q).reshape(len(self.q), 3, -1)
+        return force_polytopes(jacobians, self.gravity, self.sizing.effort_limits)
 
     @functools.cached_property
     def fine(self) -> Analysis | None:
