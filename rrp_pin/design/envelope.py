@@ -2,7 +2,9 @@
 
 Over a grid of theta2 (elevation) and s3 (reach), and for each of those over theta1 (the
 azimuth, which matters when the force or gravity is not along the theta1 axis), the peak
-``|gravity + force|`` per joint: the actuator each joint needs to hold the load anywhere.
+``|gravity + force|`` per joint: the actuator each joint needs to hold the load anywhere;
+and the weakest force capability in every direction (:mod:`rrp_pin.design.capacity`,
+gravity as the bias), over theta1 too: the largest tip force held anywhere at that pose.
 :mod:`rrp_pin.outputs.envelope_map` draws it as heat maps with the analysed path on them.
 """
 
@@ -13,7 +15,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from rrp_pin.design.capacity import capacity_every_direction
 from rrp_pin.errors import InvalidValueError
+from rrp_pin.model import kinematics
 from rrp_pin.model.arm import Arm
 
 __all__ = ["Envelope", "envelope", "not_for_robots"]
@@ -35,12 +39,16 @@ class Envelope:
         The theta1 values [rad] each peak is taken over, shape ``(n1,)``.
     peak
         Largest ``|total|`` [N·m or N] over theta1, shape ``(n2, ns, 3)``.
+    capacity_min
+        Smallest force [N] held in every direction over theta1, with the URDF's effort
+        limits, shape ``(n2, ns)``.
     """
 
     theta2_rad: Array
     s3_m: Array
     theta1_rad: Array
     peak: Array
+    capacity_min: Array
 
     def joint_peaks(self) -> Array:
         """The largest holding effort of each joint anywhere on the grid [N·m, N·m, N]."""
@@ -78,6 +86,10 @@ def envelope(
     s3 = np.linspace(*arm.params.stroke, s3_points)
     theta1 = np.linspace(-np.pi, np.pi, theta1_points, endpoint=False)
     grid = np.stack(np.meshgrid(theta1, theta2, s3, indexing="ij"), axis=-1).reshape(-1, 3)
-    total = arm.gravity_torques(grid, gravity_world) + arm.force_torques(grid, force_world)
-    peak = np.abs(total).reshape(theta1_points, theta2_points, s3_points, 3).max(axis=0)
-    return Envelope(theta2, s3, theta1, peak)
+    gravity = arm.gravity_torques(grid, gravity_world)
+    total = gravity + arm.force_torques(grid, force_world)
+    shape = (theta1_points, theta2_points, s3_points)
+    peak = np.abs(total).reshape(*shape, 3).max(axis=0)
+    limits = np.asarray(arm.model.effortLimit, dtype=float)
+    every, _ = capacity_every_direction(kinematics.tip_jacobian(grid), gravity, limits)
+    return Envelope(theta2, s3, theta1, peak, every.reshape(shape).min(axis=0))

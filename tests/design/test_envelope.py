@@ -54,3 +54,16 @@ def test_seed_tau1_peak_is_the_horizontal_force_at_full_reach(seed_arm):
     env = envelope(seed_arm, FORCE, GRAVITY, theta1_points=360)
     # tau1 = s3 cos(theta2) (Fx sin(theta1) - Fy cos(theta1)): at most s3_max * |(Fx, Fy)|.
     assert env.joint_peaks()[0] == pytest.approx(0.125 * 25.0, rel=1e-4)
+
+
+def test_the_capability_map_is_the_weakest_over_theta1_by_hand(seed_arm):
+    """Level arm (theta2 = 0): |J_theta1| = |J_theta2| = s3, |J_s3| = 1, g_theta2 by link 3.
+
+    Under z gravity theta1 changes nothing, so the weakest over theta1 is any theta1's.
+    """
+    env = envelope(seed_arm, (15.0, -20.0, 15.0), (0.0, 0.0, -9.81), theta2_points=3, s3_points=5)
+    level, s3 = 1, env.s3_m  # theta2 = 0 is the middle row of three
+    g2 = 9.81 * 3.0 * (s3 - 0.0625)  # link 3's centre at s3 - s3_max/2 from R2
+    with np.errstate(divide="ignore"):
+        by_hand = np.minimum.reduce([20.0 / s3, (20.0 - np.abs(g2)) / s3, np.full_like(s3, 100.0)])
+    np.testing.assert_allclose(env.capacity_min[level], by_hand, rtol=1e-12)

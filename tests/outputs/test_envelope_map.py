@@ -25,10 +25,13 @@ def test_figure_draws_the_path_and_the_csv_holds_the_grid(seed_arm, tmp_path):
     np.testing.assert_allclose(meshes[1].get_array().reshape(9, 7), 1e3 * env.peak[:, :, 1])
     write_envelope_csv(env, tmp_path / "envelope.csv")
     rows = (tmp_path / "envelope.csv").read_text().splitlines()
-    assert rows[0] == "theta2_rad,s3_m,peak_theta1_Nm,peak_theta2_Nm,peak_s3_N"
+    assert rows[0] == "theta2_rad,s3_m,peak_theta1_Nm,peak_theta2_Nm,peak_s3_N,capacity_min_N"
     assert len(rows) == 1 + 9 * 7
     assert [float(v) for v in rows[1].split(",")] == [
         env.theta2_rad[0],
         env.s3_m[0],
         *env.peak[0, 0],
+        env.capacity_min[0, 0],
     ]
+    capability = [m for m in meshes if m.get_gid() == "envelope/capacity_min"]
+    np.testing.assert_allclose(capability[0].get_array().reshape(9, 7), env.capacity_min)
