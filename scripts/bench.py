@@ -142,6 +142,27 @@ def bench_capacity(count: int = 1_000_000) -> None:
         f"  every direction: {t_every:.3f} s, along F: {t_along:.3f} s, together "
         f"{t_every + t_along:.3f} s ({1e9 * (t_every + t_along) / count:.0f} ns/pose)"
     )
+    bench_polytopes(jacobians[:300], bias[:300], limits)
+
+
+def bench_polytopes(jacobians: np.ndarray, bias: np.ndarray, limits: np.ndarray) -> None:
+    """The polytope's vertices and faces: our batch against pycapacity, pose by pose."""
+    from rrp_pin.design.polytope import force_polytopes
+
+    count = len(jacobians)
+    t_ours, _ = _timed(force_polytopes, jacobians, bias, limits)
+    line = f"force polytopes of {count} poses: batch {1e3 * t_ours / count:.3f} ms/pose"
+    try:
+        from pycapacity.robot import force_polytope
+    except ImportError:
+        print(line + "; pycapacity not installed (pip install pycapacity) for the ratio")
+        return
+    pairs = list(zip(jacobians, bias, strict=True))
+    t_theirs, _ = _timed(lambda: [force_polytope(j, limits, -limits, b) for j, b in pairs])
+    print(
+        f"{line}, pycapacity {1e3 * t_theirs / count:.3f} ms/pose: "
+        f"ratio pycapacity/batch = {t_theirs / t_ours:.1f}x"
+    )
 
 
 def _analyze_once(out: Path) -> tuple[float, dict[str, float]]:

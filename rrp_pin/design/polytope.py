@@ -4,7 +4,9 @@ The tip forces held at a pose, ``{F : b_j - L_j <= J_j . F <= b_j + L_j}`` for e
 joint with a limit (see :mod:`rrp_pin.design.capacity`), are bounded by ``2n`` planes.
 Every vertex lies on three of them: all plane triples are solved at once over the batch
 (``C(2n, 3)`` of them: 20 for three joints, 220 for six), and the solutions that satisfy
-every slab are the vertices. A face is the vertices on one plane, in order around it.
+every slab are the vertices. A face is the vertices on one plane, in order around it. With exactly
+three limited joints the polytope is the box of efforts mapped through ``J^-T``: its eight
+corners for every pose in one solve.
 Where fewer than three independent planes bound the set (a singular pose, joints without
 limits) it is unbounded and has no vertices.
 """
@@ -61,6 +63,36 @@ def _ordered(points: Array, normal: Array) -> list[int]:
     return list(np.argsort(np.arctan2(offsets @ e2, offsets @ e1)))
 
 
+_CORNERS = np.array([[(k >> j) & 1 for j in range(3)] for k in range(8)])  # bits per corner
+_BOX_FACES = tuple(
+    tuple(
+        int(
+            np.flatnonzero((_CORNERS[:, j] == v) & (_CORNERS[:, a] == x) & (_CORNERS[:, b] == y))[0]
+        )
+        for x, y in ((0, 0), (1, 0), (1, 1), (0, 1))
+    )
+    for j, a, b in ((0, 1, 2), (1, 2, 0), (2, 0, 1))
+    for v in (0, 1)
+)
+"""The six faces of the box of efforts, each as its four corners in order around it."""
+
+
+def _boxes(jacobians: Array, bias: Array, limits: Array, rank_tol: float) -> list[ForcePolytope]:
+    """Three joints with limits: the box of efforts mapped through ``J^-T``, all at once."""
+    signs = 2.0 * _CORNERS - 1.0  # (8, 3)
+    efforts = bias[:, None, :] + signs[None] * limits[None, None, :]  # (N, 8, 3): J^T F
+    transposed = np.swapaxes(jacobians, 1, 2)  # (N, 3, 3): J^T
+    det = np.linalg.det(transposed)
+    scale = np.max(np.abs(transposed), axis=(1, 2)) ** 3
+    good = np.abs(det) > rank_tol * np.maximum(scale, 1e-300)
+    safe = np.where(good[:, None, None], transposed, np.eye(3))
+    corners = np.linalg.solve(safe[:, None], efforts[..., None])[..., 0]  # (N, 8, 3)
+    empty = ForcePolytope(np.zeros((0, 3)), ())
+    return [
+        ForcePolytope(c, _BOX_FACES) if ok else empty for c, ok in zip(corners, good, strict=True)
+    ]
+
+
 def force_polytopes(
     jacobians: Array,
     bias: Array,
@@ -92,6 +124,10 @@ def force_polytopes(
         limit).
     """
     limits = np.asarray(limits, dtype=float)
+    limited = np.flatnonzero(np.isfinite(limits) & (limits > 0))
+    if len(limited) == 3:
+        jac = np.asarray(jacobians, float)[:, :, limited]
+        return _boxes(jac, np.asarray(bias, float)[:, limited], limits[limited], rank_tol)
     normals, offsets = _planes(np.asarray(jacobians, float), np.asarray(bias, float), limits)
     planes = normals.shape[1]
     triples = np.array(list(itertools.combinations(range(planes), 3)), dtype=np.int64)

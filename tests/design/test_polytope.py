@@ -114,3 +114,22 @@ def test_the_analysis_gives_a_polytope_per_sample_whose_nearest_face_is_its_capa
     for polytope, capacity in zip(polytopes, analysis.capacity.every_direction, strict=True):
         assert polytope.bounded
         assert np.min(np.linalg.norm(polytope.vertices, axis=1)) >= capacity * (1 - 1e-12)
+
+
+def test_a_six_joint_polytope_from_plane_triples_has_flat_ordered_faces():
+    robot = rrp_pin.load_robot(rrp_pin.RobotSpec(example_robot_data="ur5", tip_frame="tool0"))
+    qs = np.random.default_rng(3).uniform(-2.0, 2.0, (3, 6))
+    jacobians, bias = robot.tip_jacobian(qs), robot.gravity_torques(qs)
+    limits = np.asarray(robot.model.effortLimit, dtype=float)
+    every, _ = capacity_every_direction(jacobians, bias, limits)
+    for k, polytope in enumerate(force_polytopes(jacobians, bias, limits)):
+        v, centre = polytope.vertices, polytope.vertices.mean(axis=0)
+        nearest = np.inf
+        for face in polytope.faces:
+            corners = v[list(face)]
+            normal = np.cross(corners[1] - corners[0], corners[2] - corners[0])
+            normal /= np.linalg.norm(normal)
+            assert np.max(np.abs((corners - corners[0]) @ normal)) < 1e-9 * np.max(np.abs(v))
+            outward = normal if (corners[0] - centre) @ normal > 0 else -normal
+            nearest = min(nearest, corners[0] @ outward)
+        assert nearest == pytest.approx(every[k], rel=1e-9)
