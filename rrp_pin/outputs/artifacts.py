@@ -112,9 +112,10 @@ def write_artifacts(
             files = ReportFiles(errata=_errata_link(out_dir))
             still_job = None
             try:
-                page, scene_notes = render_scene(analysis, arm)
-                (staging / "scene.html").write_text(page, encoding="utf-8")
-                notes += scene_notes
+                rendered = render_scene(analysis, arm)
+                (staging / "scene.html").write_text(rendered.html, encoding="utf-8")
+                notes += rendered.notes
+                files = replace(files, polytope_n_per_m=rendered.polytope_newtons_per_metre)
             except RenderError as error:
                 notes.append(f"{error}; going on without scene.html")
                 names.remove("scene.html")

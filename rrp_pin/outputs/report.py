@@ -8,6 +8,7 @@ the comparison with the report, cell by cell, pointing to ``docs/seed-errata.md`
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from rrp_pin._markdown import fixed, table, vec
@@ -46,12 +47,15 @@ class ReportFiles:
         Why there is no still (one line), when there is none.
     errata
         Link to ``docs/seed-errata.md``.
+    polytope_n_per_m
+        The scale the scene draws the force polytope at [N per m] (``inf``: not drawn).
     """
 
     scene_html: str = "scene.html"
     scene_png: str | None = "scene.png"
     scene_note: str = ""
     errata: str = "docs/seed-errata.md"
+    polytope_n_per_m: float = float("inf")
 
 
 def _case_section(analysis: Analysis) -> list[str]:
@@ -200,9 +204,13 @@ def _figures_section(files: ReportFiles) -> list[str]:
         "browser (offline) to turn the view and play the move. Grey spheres: centres of mass",
         "(volume proportional to mass); purple: the path; red arrow: the tip force (its",
         "direction; not to scale); thin lines: the world frame (x red, y green, z blue).",
-        "",
     ]
-    return lines
+    if math.isfinite(files.polytope_n_per_m):
+        lines += [
+            "Translucent green: the force polytope, every tip force the actuators can hold, at",
+            f"the tip, drawn at {files.polytope_n_per_m:.4g} N per m (it changes along the move).",
+        ]
+    return [*lines, ""]
 
 
 def _revolute_unit(analysis: Analysis) -> str:

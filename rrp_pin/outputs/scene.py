@@ -33,6 +33,7 @@ from rrp_pin.outputs.meshcat_parts import (
     pose,
     y_to,
 )
+from rrp_pin.outputs.scene_capability import CapabilityDrawing
 from rrp_pin.result import Analysis
 
 __all__ = [
@@ -40,6 +41,7 @@ __all__ = [
     "END_HOLD_S",
     "MAX_KEY_FRAMES",
     "ROOT_NODE",
+    "RenderedScene",
     "Scene",
     "make_scene",
     "render_scene",
@@ -85,6 +87,8 @@ class _Scene:
         norm = float(np.linalg.norm(force))
         self.force_length_m = 0.45 * self.size_m
         self.force_rotation = y_to(force) if norm > 0.0 else None
+        frames = key_frames(len(analysis.t_s))
+        self.capability = CapabilityDrawing.plan(analysis, frames.tolist(), self.size_m)
 
     def extent_points(self) -> Array:
         """Joint origins and tip points over all samples [m], world frame."""
@@ -115,6 +119,7 @@ class _Scene:
         for k, point in enumerate(self.analysis.task.points_m):
             viewer[f"path/point_{k}"].set_object(mg.Sphere(0.015 * size), material(_PATH_COLOR))
             viewer[f"path/point_{k}"].set_transform(pose(np.eye(3), point))
+        self.capability.draw(viewer, self.analysis)
         heaviest = max((mass for *_, mass in self.masses), default=1.0)
         crowd = math.sqrt(3.0 / max(3, len(self.masses)))  # smaller markers on longer arms
         for _, link, mass in self.masses:
@@ -140,6 +145,7 @@ class _Scene:
             viewer[f"com/{link}"].set_transform(pose(np.eye(3), com))
         if self.force_rotation is not None:
             viewer["force"].set_transform(pose(self.force_rotation, tip_m))
+        self.capability.place(viewer, tip_m)
 
     def set_camera(self) -> None:
         points = self.points_m
@@ -157,6 +163,25 @@ class _Scene:
         self.viewer.set_transform(pose(np.eye(3), -centre))
         position = [float(view[0]), float(view[2]), float(-view[1])]
         self.viewer["/Cameras/default/rotated/<object>"].set_property("position", position)
+
+
+@dataclass(frozen=True)
+class RenderedScene:
+    """A drawn scene and what the report says of it.
+
+    Attributes
+    ----------
+    html
+        The page (:func:`scene_html`).
+    notes
+        One-line notes on what could not be drawn (missing meshes).
+    polytope_newtons_per_metre
+        The scale of the force polytope drawn at the tip [N per m] (``inf``: none drawn).
+    """
+
+    html: str
+    notes: tuple[str, ...]
+    polytope_newtons_per_metre: float
 
 
 @dataclass(frozen=True)
@@ -226,10 +251,10 @@ def scene_html(analysis: Analysis, arm: Arm | Robot | None = None) -> str:
     str
         HTML that opens offline in a browser with WebGL and plays the move.
     """
-    return render_scene(analysis, arm)[0]
+    return render_scene(analysis, arm).html
 
 
-def render_scene(analysis: Analysis, arm: Arm | Robot | None = None) -> tuple[str, tuple[str, ...]]:
+def render_scene(analysis: Analysis, arm: Arm | Robot | None = None) -> RenderedScene:
     """:func:`scene_html`, and one-line notes on what could not be drawn (missing meshes).
 
     Raises
@@ -255,9 +280,11 @@ def render_scene(analysis: Analysis, arm: Arm | Robot | None = None) -> tuple[st
             k = frames[min(i, len(frames) - 1)]
             with animation.at_frame(viewer, float(t) * ANIMATION_FPS) as frame:
                 scene.place(frame, scene.q[k], analysis.p_m[k])
+                if i < len(frames):  # the end hold changes nothing
+                    scene.capability.animate(frame, int(k), first=i == 0)
         scene.pinocchio_viz.viewer = viewer
         viewer.set_animation(animation, play=True, repetitions=math.inf)
-        return viewer.static_html(), scene.notes
+        return RenderedScene(viewer.static_html(), scene.notes, scene.capability.newtons_per_metre)
     except (ValueError, RuntimeError, KeyError) as error:
         raise RenderError(
             f"the 3D scene could not be drawn ({' '.join(str(error).split())})"

@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import numpy as np
 from independent import OUTPUT_FILES
 
 import rrp_pin
@@ -37,3 +38,29 @@ def test_a_run_without_a_still_removes_an_old_one(tmp_path, seed_arm, monkeypatc
         "RRP_PIN_CHROMIUM; going on without scene.png",
     )
     assert not (out / "scene.png").exists()
+
+
+def test_the_report_states_the_scale_of_the_polytope_in_the_scene(tmp_path):
+    import base64
+
+    import umsgpack
+
+    written = rrp_pin.write_artifacts(rrp_pin.analyze(), out_dir=tmp_path / "out", still=False)
+    report = (tmp_path / "out" / "report.md").read_text()
+    match = re.search(r"drawn at ([\d.e+]+) N per m", report)
+    assert match, report
+    html = (tmp_path / "out" / "scene.html").read_text()
+    blobs = re.findall(r"data:application/octet-binary;base64,([A-Za-z0-9+/=]+)", html)
+    commands = [umsgpack.unpackb(base64.b64decode(b)) for b in blobs]
+    (first,) = [
+        c
+        for c in commands
+        if c.get("path") == "/meshcat/capability/0" and c["type"] == "set_object"
+    ]
+    drawn = np.frombuffer(
+        first["object"]["geometries"][0]["data"]["attributes"]["position"]["array"].data,
+        dtype=np.float32,
+    ).reshape(-1, 3)
+    forces = rrp_pin.analyze().polytopes[0].vertices
+    np.testing.assert_allclose(drawn * float(match[1]), forces, rtol=1e-3)  # 4 digits stated
+    assert written.files

@@ -198,3 +198,47 @@ def test_a_long_run_is_animated_on_a_few_hundred_key_frames():
     times, tips = _track(clips["/meshcat/force"], ".position")
     assert len(times) == MAX_KEY_FRAMES + 1  # and the held end
     np.testing.assert_allclose(tips[:-1], analysis.p_m[key_frames(len(analysis.t_s))], atol=1e-15)
+
+
+def test_the_force_polytope_rides_the_tip_one_at_a_time(seed):
+    from rrp_pin.outputs.scene_capability import CapabilityDrawing
+
+    analysis, _, commands = seed
+    objects = _objects(commands)
+    drawn = sorted(
+        int(p.rsplit("/", 1)[1]) for p in objects if p.startswith("/meshcat/capability/")
+    )
+    assert len(drawn) == len(analysis.t_s)  # 27 samples, all key frames, all bounded
+    positions = {
+        k: np.frombuffer(
+            objects[f"/meshcat/capability/{k}"]["geometries"][0]["data"]["attributes"]["position"][
+                "array"
+            ].data,
+            dtype=np.float32,
+        ).reshape(-1, 3)
+        for k in drawn
+    }
+    # One scale for every polytope: the drawn points are the forces times it.
+    scales = [
+        np.linalg.norm(positions[k], axis=1)
+        / np.linalg.norm(analysis.polytopes[k].vertices, axis=1)
+        for k in drawn
+    ]
+    scale = float(np.median(np.concatenate(scales)))
+    for k in drawn:
+        np.testing.assert_allclose(positions[k], scale * analysis.polytopes[k].vertices, rtol=1e-6)
+    assert CapabilityDrawing.plan(analysis, drawn, 1.0).newtons_per_metre > 0
+    initial = {
+        c["path"]: c["value"]
+        for c in commands
+        if c["type"] == "set_property" and c["path"].startswith("/meshcat/capability/")
+    }
+    assert [p for p, shown in initial.items() if shown] == ["/meshcat/capability/0"]
+    clips, _ = _clips(commands)
+    frames = analysis.t_s * ANIMATION_FPS
+    for i, k in enumerate(drawn[1:-1], 1):
+        times, shown = _track(clips[f"/meshcat/capability/{k}"], ".visible")
+        np.testing.assert_allclose(times, [0.0, frames[i], frames[i + 1]], rtol=1e-12)
+        assert shown.tolist() == [0.0, 1.0, 0.0]
+    _, tips = _track(clips["/meshcat/capability"], ".position")
+    np.testing.assert_allclose(tips[:-1], analysis.p_m, atol=1e-15)
