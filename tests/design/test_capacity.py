@@ -107,3 +107,47 @@ def test_at_rest_the_residual_capability_is_the_holding_one(task_analysis):
     np.testing.assert_array_equal(capacity.residual[resting], capacity.every_direction[resting])
     moving = ~resting
     assert np.any(capacity.residual[moving] != capacity.every_direction[moving])
+
+
+def _bisect(jac: np.ndarray, bias: np.ndarray, limits: np.ndarray, directions: np.ndarray):
+    """Largest a with a u held, for each direction u at once (60 halvings of [0, 1e4] N)."""
+    limits = np.where(np.isfinite(limits) & (limits > 0), limits, np.inf)
+    if np.any(np.abs(bias) > limits):
+        return np.zeros(len(directions))
+    lo, hi = np.zeros(len(directions)), np.full(len(directions), 1e4)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        ok = np.all(np.abs(bias - mid[:, None] * (directions @ jac)) <= limits, axis=1)
+        lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
+    return np.where(lo > 9.99e3, np.inf, lo)
+
+
+@pytest.mark.parametrize("case", ["seed", "tilted gravity", "ur5"])
+def test_the_capacity_columns_match_ray_casts_along_the_path(case, rng):
+    from pathlib import Path
+
+    analysis = {
+        "seed": lambda: rrp_pin.analyze(),
+        "tilted gravity": lambda: rrp_pin.analyze(rrp_pin.Case(gravity_world=(3.0, -2.0, -9.0))),
+        "ur5": lambda: rrp_pin.analyze(
+            Path(__file__).resolve().parents[2] / "docs" / "examples" / "ur5.toml"
+        ),
+    }[case]()
+    table = dict(analysis.columns())
+    limits = analysis.sizing.effort_limits
+    jacobians = analysis.arm.tip_jacobian(analysis.q).reshape(len(analysis.q), 3, -1)
+    directions = rng.normal(size=(4000, 3))
+    directions /= np.linalg.norm(directions, axis=1)[:, None]
+    u = analysis.capacity.direction
+    for i in range(0, len(analysis.t_s), 4):
+        jac, g = jacobians[i], analysis.gravity[i]
+        along = _bisect(jac, g, limits, u[None])[0]
+        assert table["capacity_along_force_N"][i] == pytest.approx(along, rel=1e-9, abs=1e-9)
+        for column, bias in (
+            ("capacity_min_N", g),
+            ("residual_capacity_min_N", g + analysis.inertial[i]),
+        ):
+            rays = _bisect(jac, bias, limits, directions)
+            exact = table[column][i]
+            assert np.min(rays) >= exact * (1 - 1e-9)
+            assert np.min(rays) <= exact * (1 + 2e-2)  # 4000 directions: within 2 %
