@@ -9,7 +9,7 @@ shows its case and peaks in Jupyter (Markdown and HTML).
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -165,8 +165,13 @@ class Analysis(SampleMotion):
     @functools.cached_property
     def polytopes(self) -> list[ForcePolytope]:
         """The force polytope (vertices, faces) at every sample, gravity as the bias."""
-        jacobians = self.arm.tip_jacobian(self.q).reshape(len(self.q), 3, -1)
-        return force_polytopes(jacobians, self.gravity, self.sizing.effort_limits)
+        return self.polytopes_at(range(len(self.t_s)))
+
+    def polytopes_at(self, samples: Sequence[int]) -> list[ForcePolytope]:
+        """The force polytopes of the given samples only (a long run's few key frames)."""
+        rows = np.asarray(list(samples), dtype=np.int64)
+        jacobians = self.arm.tip_jacobian(self.q[rows]).reshape(len(rows), 3, -1)
+        return force_polytopes(jacobians, self.gravity[rows], self.sizing.effort_limits)
 
     @functools.cached_property
     def fine(self) -> Analysis | None:

@@ -7,13 +7,19 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+import numpy as np
+from numpy.typing import NDArray
+
 from rrp_pin.result import Analysis
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["mark_switch_times", "new_figure"]
+__all__ = ["MAX_PLOTTED", "mark_switch_times", "new_figure", "plotted"]
+
+MAX_PLOTTED = 4000
+"""A long run's figures draw at most about this many samples (the table has them all)."""
 
 
 def new_figure(rows: int) -> tuple[Figure, list[Axes]]:
@@ -83,3 +89,19 @@ def mark_switch_times(axes: list[Axes], analysis: Analysis) -> None:
             )
     axes[-1].set_xlabel("time t (s)")
     axes[-1].set_xlim(0.0, task.duration_s)
+
+
+def plotted(analysis: Analysis, limit: int = MAX_PLOTTED) -> NDArray[np.int64]:
+    """The samples a figure draws: all of them, or for a long run a few thousand.
+
+    Over ``limit`` samples: ``limit`` evenly spread ones, plus every switch time's sample
+    and every peak's, so that no peak or jump is lost.
+    """
+    count = len(analysis.t_s)
+    if count <= limit:
+        return np.arange(count)
+    spread = np.round(np.linspace(0, count - 1, limit)).astype(np.int64)
+    switches = np.searchsorted(analysis.t_s, analysis.task.switch_times_s - 1e-9)
+    parts = (analysis.total, analysis.dynamic, analysis.gravity, analysis.force)
+    peaks = [np.argmax(np.abs(values), axis=0) for values in parts]
+    return np.unique(np.concatenate([spread, np.minimum(switches, count - 1), *peaks]))

@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from rrp_pin.describe import effort_scale, effort_symbol
-from rrp_pin.outputs.figure_parts import mark_switch_times, new_figure
+from rrp_pin.outputs.figure_parts import mark_switch_times, new_figure, plotted
 from rrp_pin.result import Analysis
 
 if TYPE_CHECKING:
@@ -27,14 +27,14 @@ def dynamics_figure(analysis: Analysis) -> Figure:
     for ax, j in zip(axes, joints, strict=True):
         name = analysis.joint_names[j]
         scale, unit = effort_scale(analysis, j)
-        held = ax.plot(analysis.t_s, scale * analysis.total[:, j], label="holding (quasi-static)")
+        rows = plotted(analysis)
+        t = analysis.t_s[rows]
+        held = ax.plot(t, scale * analysis.total[rows, j], label="holding (quasi-static)")
         held[0].set_gid(f"total/{name}")
         fine = analysis.fine or analysis  # both sides of each jump of the acceleration
         moving = ax.plot(fine.t_s, scale * fine.dynamic[:, j], linestyle="--", label="dynamic")
         moving[0].set_gid(f"dynamic/{name}")
-        dots = ax.plot(
-            analysis.t_s, scale * analysis.dynamic[:, j], ".", color=moving[0].get_color()
-        )
+        dots = ax.plot(t, scale * analysis.dynamic[rows, j], ".", color=moving[0].get_color())
         dots[0].set_gid(f"dynamic/{name}/samples")
         ax.set_ylabel(f"{effort_symbol(name)} ({unit})")
     axes[0].legend(fontsize=8, loc="best")
@@ -82,7 +82,8 @@ def capacity_figure(analysis: Analysis) -> Figure:
     )
     for gid, values, label in series:
         shown = np.where(np.isfinite(values), values, np.nan)  # unlimited: a gap
-        ax.plot(analysis.t_s, shown, label=label)[0].set_gid(f"capacity/{gid}")
+        rows = plotted(analysis)
+        ax.plot(analysis.t_s[rows], shown[rows], label=label)[0].set_gid(f"capacity/{gid}")
     force = float(np.linalg.norm(analysis.case.force_world))
     if force > 0:
         ax.axhline(force, color="0.3", linestyle=":", linewidth=1.0).set_gid("capacity/force")

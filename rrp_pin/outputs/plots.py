@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from rrp_pin.describe import ROUNDING_SI, effort_scale, effort_symbol
-from rrp_pin.outputs.figure_parts import mark_switch_times, new_figure
+from rrp_pin.outputs.figure_parts import mark_switch_times, new_figure, plotted
 from rrp_pin.outputs.motion_plots import capacity_figure, dynamics_figure, speeds_figure
 from rrp_pin.outputs.seed_table import SEED_COLUMNS, is_seed_case, load_appendix
 from rrp_pin.result import Analysis
@@ -50,8 +50,13 @@ def _effort_figure(analysis: Analysis, part: str, joints: list[int], title: str)
         name = analysis.joint_names[j]
         scale, unit = effort_scale(analysis, j)
         marker = "o" if len(analysis.t_s) <= _MAX_MARKED_SAMPLES else None
+        rows = plotted(analysis)
         line = ax.plot(
-            analysis.t_s, scale * series[:, j], marker=marker, markersize=3, label="rrp-pin"
+            analysis.t_s[rows],
+            scale * series[rows, j],
+            marker=marker,
+            markersize=3,
+            label="rrp-pin",
         )[0]
         line.set_gid(f"{part}/{name}")
         ax.set_ylabel(f"{effort_symbol(name)} ({unit})")
@@ -96,7 +101,8 @@ def _profile_figure(analysis: Analysis) -> Figure:
         curve = ax.plot(dense, 1e3 * function(dense), linewidth=1.4)[0]
         curve.set_gid(f"profile/{name}")
         size = 3 if len(analysis.t_s) <= _MAX_MARKED_SAMPLES else 1
-        dots = ax.plot(analysis.t_s, 1e3 * function(analysis.t_s), "o", markersize=size)[0]
+        t = analysis.t_s[plotted(analysis)]
+        dots = ax.plot(t, 1e3 * function(t), "o", markersize=size)[0]
         dots.set_gid(f"profile/{name}/samples")
         ax.set_ylabel(label)
     mark_switch_times(axes, analysis)

@@ -119,7 +119,7 @@ class _Scene:
         for k, point in enumerate(self.analysis.task.points_m):
             viewer[f"path/point_{k}"].set_object(mg.Sphere(0.015 * size), material(_PATH_COLOR))
             viewer[f"path/point_{k}"].set_transform(pose(np.eye(3), point))
-        self.capability.draw(viewer, self.analysis)
+        self.capability.draw(viewer)
         heaviest = max((mass for *_, mass in self.masses), default=1.0)
         crowd = math.sqrt(3.0 / max(3, len(self.masses)))  # smaller markers on longer arms
         for _, link, mass in self.masses:

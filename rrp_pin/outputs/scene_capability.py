@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from rrp_pin.design.polytope import ForcePolytope
 from rrp_pin.outputs.meshcat_parts import pose
 from rrp_pin.result import Analysis
 
@@ -46,10 +47,13 @@ class CapabilityDrawing:
         Indices of the samples drawn (bounded polytopes only).
     metres_per_newton
         Drawing scale [m/N]: a force ``F`` at the tip is drawn as the point ``tip + s F``.
+    polytopes
+        The polytope of each drawn sample.
     """
 
     samples: tuple[int, ...]
     metres_per_newton: float
+    polytopes: tuple[ForcePolytope, ...] = ()
 
     @classmethod
     def plan(cls, analysis: Analysis, frames: Sequence[int], size_m: float) -> CapabilityDrawing:
@@ -58,28 +62,28 @@ class CapabilityDrawing:
         At most :data:`MAX_POLYTOPES` of the animation's ``frames`` (sample indices),
         evenly spread; the largest drawn spans 40 % of the scene (``size_m`` [m]).
         """
-        polytopes = analysis.polytopes
         frames = list(frames)
         spread = np.unique(
             np.round(np.linspace(0, len(frames) - 1, min(len(frames), MAX_POLYTOPES)))
         )
         picked = [frames[int(i)] for i in spread.astype(int)]
+        polytopes = dict(zip(picked, analysis.polytopes_at(picked), strict=True))
         samples = tuple(k for k in picked if polytopes[k].bounded)
         largest = max((float(np.max(np.abs(polytopes[k].vertices))) for k in samples), default=0.0)
-        return cls(samples, 0.4 * size_m / largest if largest > 0 else 0.0)
+        scale = 0.4 * size_m / largest if largest > 0 else 0.0
+        return cls(samples, scale, tuple(polytopes[k] for k in samples))
 
     @property
     def newtons_per_metre(self) -> float:
         """The scale as the report states it [N per m of the drawing]."""
         return 1.0 / self.metres_per_newton if self.metres_per_newton > 0 else float("inf")
 
-    def draw(self, viewer: Any, analysis: Analysis) -> None:
+    def draw(self, viewer: Any) -> None:
         """Add one translucent mesh per drawn sample under :data:`CAPABILITY_NODE`."""
         import meshcat.geometry as mg
 
         material = mg.MeshLambertMaterial(color=_COLOR, transparent=True, opacity=_OPACITY)
-        for k in self.samples:
-            polytope = analysis.polytopes[k]
+        for k, polytope in zip(self.samples, self.polytopes, strict=True):
             mesh = mg.TriangularMeshGeometry(
                 self.metres_per_newton * polytope.vertices, _triangles(polytope.faces)
             )

@@ -256,3 +256,20 @@ def test_the_capability_figure_plots_the_table(seed_analysis, tmp_path):
         np.testing.assert_array_equal(y, table[column])
     _, y, _ = lines["capacity/force"]
     assert y[0] == pytest.approx(np.sqrt(850.0))
+
+
+def test_a_long_run_is_drawn_on_a_few_thousand_samples_with_its_peaks():
+    from rrp_pin.outputs.figure_parts import MAX_PLOTTED, plotted
+
+    analysis = rrp_pin.analyze(rrp_pin.Case(rate_hz=3000.0))  # 7140 samples
+    assert len(analysis.t_s) > MAX_PLOTTED
+    rows = plotted(analysis)
+    assert MAX_PLOTTED <= len(rows) < MAX_PLOTTED + 40
+    for part in (analysis.total, analysis.dynamic):
+        assert set(np.argmax(np.abs(part), axis=0)) <= set(rows)
+    for switch in analysis.task.switch_times_s:
+        assert np.min(np.abs(analysis.t_s[rows] - switch)) < 1e-9
+    x, y, _ = _lines(make_figures(analysis)["total"])["total/theta2"]
+    np.testing.assert_array_equal(x, analysis.t_s[rows])
+    np.testing.assert_array_equal(y, 1e3 * analysis.total[rows, 1])
+    np.testing.assert_array_equal(plotted(rrp_pin.analyze()), np.arange(27))
