@@ -37,6 +37,11 @@ class SampleMotion:
     total: Array
 
     @functools.cached_property
+    def tip_jacobians(self) -> Array:
+        """Linear tip Jacobians at the samples, ``LOCAL_WORLD_ALIGNED``, ``(N, 3, n)``."""
+        return self.arm.tip_jacobian(self.q).reshape(len(self.q), 3, -1)
+
+    @functools.cached_property
     def _tip_motion(self) -> tuple[Array, Array]:
         """Tip velocity [m/s] and acceleration [m/s^2], world frame, at the samples."""
         return self.task.velocity_world(self.t_s), self.task.acceleration_world(self.t_s)
@@ -46,8 +51,9 @@ class SampleMotion:
         v, a = self._tip_motion
         if self.is_rrp:  # the exact derivatives of the closed-form inverse kinematics
             return kinematics.ik_rates(self.p_m, v, a, self.arm.params.d1)[1:]
-        qd = joint_velocities(self.arm, self.q, v)
-        return qd, joint_accelerations(self.arm, self.q, qd, a)
+        jacobians = self.tip_jacobians
+        qd = joint_velocities(self.arm, self.q, v, jacobians=jacobians)
+        return qd, joint_accelerations(self.arm, self.q, qd, a, jacobians=jacobians)
 
     @property
     def joint_velocity(self) -> Array:

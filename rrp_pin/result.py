@@ -152,9 +152,8 @@ class Analysis(SampleMotion):
     @functools.cached_property
     def capacity(self) -> Capacity:
         """Force capability at every sample (:func:`rrp_pin.design.capacity.force_capacity`)."""
-        jacobians = self.arm.tip_jacobian(self.q).reshape(len(self.q), 3, -1)
         return force_capacity(
-            jacobians,
+            self.tip_jacobians,
             self.gravity,
             self.inertial,
             self.sizing.effort_limits,
@@ -170,8 +169,9 @@ class Analysis(SampleMotion):
     def polytopes_at(self, samples: Sequence[int]) -> list[ForcePolytope]:
         """The force polytopes of the given samples only (a long run's few key frames)."""
         rows = np.asarray(list(samples), dtype=np.int64)
-        jacobians = self.arm.tip_jacobian(self.q[rows]).reshape(len(rows), 3, -1)
-        return force_polytopes(jacobians, self.gravity[rows], self.sizing.effort_limits)
+        return force_polytopes(
+            self.tip_jacobians[rows], self.gravity[rows], self.sizing.effort_limits
+        )
 
     @functools.cached_property
     def fine(self) -> Analysis | None:

@@ -37,7 +37,7 @@ class Loaded(Protocol):
     q, gravity, total
         Joint values [rad or m] and holding efforts [N·m or N], shape ``(N, n)``.
     arm
-        Has ``model`` (``pinocchio.Model``, for ``effortLimit``) and ``tip_jacobian(q)``.
+        Has ``model`` (``pinocchio.Model``, for ``effortLimit``).
     case
         Has ``force_world`` [N], ``gravity_world`` [m/s^2] and ``effort_limits``.
     """
@@ -51,6 +51,10 @@ class Loaded(Protocol):
     @property
     def total(self) -> Array:
         """Holding efforts against gravity and the tip force [N·m or N]."""
+
+    @property
+    def tip_jacobians(self) -> Array:
+        """Linear tip Jacobians at the samples [m/rad or m/m], ``(N, 3, n)``."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -136,7 +140,7 @@ def size_actuators(analysis: Loaded) -> Sizing:
         If the case gives a number of effort limits other than the number of joints.
     """
     limits = _limits(analysis, analysis.case.effort_limits)
-    jacobians = analysis.arm.tip_jacobian(analysis.q).reshape(len(analysis.q), 3, -1)
+    jacobians = analysis.tip_jacobians
     total = analysis.total
     force = float(np.linalg.norm(analysis.case.force_world))
     reach = np.linalg.norm(jacobians, axis=1)  # |J_i| per sample and joint

@@ -29,7 +29,9 @@ class HasJacobian(Protocol):
         """``Jdot qd`` [m/s^2], ``(N, 3)``."""
 
 
-def joint_velocities(arm: HasJacobian, q: Array, tip_velocity_mps: Array) -> Array:
+def joint_velocities(
+    arm: HasJacobian, q: Array, tip_velocity_mps: Array, *, jacobians: Array | None = None
+) -> Array:
     """Joint velocities [rad/s or m/s] that move the tip at ``tip_velocity_mps``.
 
     Parameters
@@ -40,18 +42,26 @@ def joint_velocities(arm: HasJacobian, q: Array, tip_velocity_mps: Array) -> Arr
         Joint coordinates [rad or m], shape ``(N, n)``.
     tip_velocity_mps
         Tip velocity [m/s], world frame, shape ``(N, 3)``.
+    jacobians
+        ``arm``'s tip Jacobians at ``q``, ``(N, 3, n)``, when already at hand.
 
     Returns
     -------
     numpy.ndarray
         Shape ``(N, n)``: the least-squares solution of ``J qd = v`` at each sample.
     """
-    jacobians = arm.tip_jacobian(q).reshape(len(q), 3, -1)
+    if jacobians is None:
+        jacobians = arm.tip_jacobian(q).reshape(len(q), 3, -1)
     return np.einsum("nik,nk->ni", np.linalg.pinv(jacobians), tip_velocity_mps)
 
 
 def joint_accelerations(
-    arm: HasJacobian, q: Array, qd: Array, tip_acceleration_mps2: Array
+    arm: HasJacobian,
+    q: Array,
+    qd: Array,
+    tip_acceleration_mps2: Array,
+    *,
+    jacobians: Array | None = None,
 ) -> Array:
     """Joint accelerations [rad/s^2 or m/s^2] that give the tip ``tip_acceleration_mps2``.
 
@@ -63,12 +73,15 @@ def joint_accelerations(
         Joint coordinates and velocities, shape ``(N, n)``.
     tip_acceleration_mps2
         Tip acceleration [m/s^2], world frame, shape ``(N, 3)``.
+    jacobians
+        As for :func:`joint_velocities`.
 
     Returns
     -------
     numpy.ndarray
         Shape ``(N, n)``: the least-squares solution of ``J qdd = a - Jdot qd``.
     """
-    jacobians = arm.tip_jacobian(q).reshape(len(q), 3, -1)
+    if jacobians is None:
+        jacobians = arm.tip_jacobian(q).reshape(len(q), 3, -1)
     rest = tip_acceleration_mps2 - arm.tip_drift(q, qd).reshape(len(q), 3)
     return np.einsum("nik,nk->ni", np.linalg.pinv(jacobians), rest)
