@@ -36,6 +36,20 @@ def _limited(limits: Array) -> Array:
     return np.isfinite(limits) & (limits > 0)
 
 
+def _smallest(room: Array, bias: Array, lim: Array) -> tuple[Array, Index]:
+    """Each row's smallest room [N] and its joint.
+
+    Where the bias alone exceeds a limit: 0, and the joint most over it; where nothing
+    limits: ``inf`` and -1.
+    """
+    joint = np.argmin(room, axis=1)
+    capacity = np.maximum(np.take_along_axis(room, joint[:, np.newaxis], axis=1)[:, 0], 0.0)
+    over = np.any(np.abs(bias) > lim, axis=1)
+    capacity = np.where(over, 0.0, capacity)
+    joint = np.where(over, np.argmax(np.abs(bias) - lim, axis=1), joint)
+    return capacity, np.where(np.isinf(capacity), -1, joint)
+
+
 def capacity_along(
     jacobians: Array, bias: Array, limits: Array, direction: Array, *, zero_tol: float = 1e-12
 ) -> tuple[Array, Index]:
@@ -65,12 +79,7 @@ def capacity_along(
     with np.errstate(divide="ignore", invalid="ignore"):
         room = np.where(c > 0, lim + bias, lim - bias) / np.abs(c)
     room = np.where((np.abs(c) > zero_tol) & np.isfinite(lim), room, np.inf)
-    joint = np.argmin(room, axis=1)
-    capacity = np.take_along_axis(room, joint[:, np.newaxis], axis=1)[:, 0]
-    over = np.any(np.abs(bias) > lim, axis=1)
-    capacity = np.where(over, 0.0, np.maximum(capacity, 0.0))
-    joint = np.where(over, np.argmax(np.abs(bias) - lim, axis=1), joint)
-    return capacity, np.where(np.isinf(capacity), -1, joint)
+    return _smallest(room, bias, lim)
 
 
 def capacity_every_direction(
@@ -85,12 +94,7 @@ def capacity_every_direction(
     with np.errstate(divide="ignore", invalid="ignore"):
         room = (lim - np.abs(bias)) / reach
     room = np.where((reach > zero_tol) & np.isfinite(lim), room, np.inf)
-    joint = np.argmin(room, axis=1)
-    capacity = np.maximum(np.take_along_axis(room, joint[:, np.newaxis], axis=1)[:, 0], 0.0)
-    over = np.any(np.abs(bias) > lim, axis=1)
-    capacity = np.where(over, 0.0, capacity)
-    joint = np.where(over, np.argmax(np.abs(bias) - lim, axis=1), joint)
-    return capacity, np.where(np.isinf(capacity), -1, joint)
+    return _smallest(room, bias, lim)
 
 
 @dataclass(frozen=True, eq=False)
