@@ -18,13 +18,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from rrp_pin.result import DYNAMIC_PARTS, PARTS
+
 if TYPE_CHECKING:
     from rrp_pin.result import Analysis, Column
 
 __all__ = ["table_columns"]
-
-_HOLDING = ("gravity", "force", "total")
-_MOTION = ("inertial", "dynamic")
 
 
 def table_columns(analysis: Analysis) -> list[Column]:
@@ -41,7 +40,7 @@ def table_columns(analysis: Analysis) -> list[Column]:
     for j, name in enumerate(names):
         columns.append((f"{name}_{'m' if prismatic[j] else 'rad'}", analysis.q[:, j]))
     columns += [(f"{axis}_m", analysis.p_m[:, k]) for k, axis in enumerate("xyz")]
-    for part in _HOLDING:
+    for part in PARTS:
         columns += per_joint(part, getattr(analysis, part), ("Nm", "N"))
     task, t, sizing = analysis.task, analysis.t_s, analysis.sizing
     columns += [
@@ -52,7 +51,7 @@ def table_columns(analysis: Analysis) -> list[Column]:
     ]
     columns += per_joint("qd", analysis.joint_velocity, ("radps", "mps"))
     columns += per_joint("qdd", analysis.joint_acceleration, ("radps2", "mps2"))
-    for part in _MOTION:
+    for part in DYNAMIC_PARTS:
         columns += per_joint(part, getattr(analysis, part), ("Nm", "N"))
     for part in ("utilisation", "worst_utilisation"):
         values = getattr(sizing, part)
