@@ -217,6 +217,15 @@ class Analysis(SampleMotion):
                 out.append(Peak(name, part, float(series[i, j]), float(self.t_s[i])))
         return out
 
+    def telling_samples(self, parts: Sequence[str] = PARTS) -> NDArray[np.int64]:
+        """Indices of the samples at every switch time and at each peak of ``parts``.
+
+        What a long run's tables and figures keep so that no jump or peak is lost.
+        """
+        switches = np.searchsorted(self.t_s, self.task.switch_times_s - 1e-9)
+        peaks = [np.argmax(np.abs(getattr(self, part)), axis=0) for part in parts]
+        return np.unique(np.concatenate([np.minimum(switches, len(self.t_s) - 1), *peaks]))
+
     def check(self, *, position_tol_m: float = 1e-9, time_tol_s: float = 1e-9) -> None:
         """Check the samples against each other; raise :class:`ResultCheckError` if not.
 

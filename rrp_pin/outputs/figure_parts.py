@@ -101,7 +101,5 @@ def plotted(analysis: Analysis, limit: int = MAX_PLOTTED) -> NDArray[np.int64]:
     if count <= limit:
         return np.arange(count)
     spread = np.round(np.linspace(0, count - 1, limit)).astype(np.int64)
-    switches = np.searchsorted(analysis.t_s, analysis.task.switch_times_s - 1e-9)
-    parts = (analysis.total, analysis.dynamic, analysis.gravity, analysis.force)
-    peaks = [np.argmax(np.abs(values), axis=0) for values in parts]
-    return np.unique(np.concatenate([spread, np.minimum(switches, count - 1), *peaks]))
+    telling = analysis.telling_samples(("total", "dynamic", "gravity", "force"))
+    return np.unique(np.concatenate([spread, telling]))

@@ -54,14 +54,7 @@ def shown_rows(analysis: Analysis, max_rows: int = MAX_TABLE_ROWS) -> NDArray[np
     count = len(analysis.t_s)
     if count <= max_rows:
         return np.arange(count)
-    switches = np.searchsorted(analysis.t_s, analysis.task.switch_times_s - 1e-9)
-    peaks = [
-        int(np.argmax(np.abs(getattr(analysis, part)[:, j])))
-        for part in PARTS
-        for j in range(len(analysis.joint_names))
-    ]
-    picked = np.concatenate([[0, count - 1], np.minimum(switches, count - 1), peaks])
-    return np.unique(picked)
+    return np.unique(np.concatenate([[0, count - 1], analysis.telling_samples(PARTS)]))
 
 
 def data_section(analysis: Analysis) -> list[str]:
