@@ -24,11 +24,11 @@ def dynamics_figure(analysis: Analysis) -> Figure:
     """Per joint: the holding (quasi-static) effort and the dynamic one, total + inertial."""
     joints = list(range(len(analysis.joint_names)))
     figure, axes = new_figure(len(joints))
+    rows = plotted(analysis)
+    t = analysis.t_s[rows]
     for ax, j in zip(axes, joints, strict=True):
         name = analysis.joint_names[j]
         scale, unit = effort_scale(analysis, j)
-        rows = plotted(analysis)
-        t = analysis.t_s[rows]
         held = ax.plot(t, scale * analysis.total[rows, j], label="holding (quasi-static)")
         held[0].set_gid(f"total/{name}")
         fine = analysis.fine or analysis  # both sides of each jump of the acceleration
@@ -80,9 +80,9 @@ def capacity_figure(analysis: Analysis) -> Figure:
         ("min", capacity.every_direction, "in every direction"),
         ("residual", capacity.residual, "in every direction, while moving (residual)"),
     )
+    rows = plotted(analysis)
     for gid, values, label in series:
         shown = np.where(np.isfinite(values), values, np.nan)  # unlimited: a gap
-        rows = plotted(analysis)
         ax.plot(analysis.t_s[rows], shown[rows], label=label)[0].set_gid(f"capacity/{gid}")
     force = float(np.linalg.norm(analysis.case.force_world))
     if force > 0:

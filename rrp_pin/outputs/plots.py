@@ -46,11 +46,11 @@ _MAX_MARKED_SAMPLES = 60  # more samples than this are drawn as a plain line
 def _effort_figure(analysis: Analysis, part: str, joints: list[int], title: str) -> Figure:
     series = getattr(analysis, part)
     figure, axes = new_figure(len(joints))
+    rows = plotted(analysis)
+    marker = "o" if len(analysis.t_s) <= _MAX_MARKED_SAMPLES else None
     for ax, j in zip(axes, joints, strict=True):
         name = analysis.joint_names[j]
         scale, unit = effort_scale(analysis, j)
-        marker = "o" if len(analysis.t_s) <= _MAX_MARKED_SAMPLES else None
-        rows = plotted(analysis)
         line = ax.plot(
             analysis.t_s[rows],
             scale * series[rows, j],
@@ -97,11 +97,11 @@ def _profile_figure(analysis: Analysis) -> Figure:
         ("velocity", task.velocity, "v (mm/s)"),
         ("displacement", task.distance, "s (mm)"),
     )
+    size = 3 if len(analysis.t_s) <= _MAX_MARKED_SAMPLES else 1
+    t = analysis.t_s[plotted(analysis)]
     for ax, (name, function, label) in zip(axes, rows, strict=True):
         curve = ax.plot(dense, 1e3 * function(dense), linewidth=1.4)[0]
         curve.set_gid(f"profile/{name}")
-        size = 3 if len(analysis.t_s) <= _MAX_MARKED_SAMPLES else 1
-        t = analysis.t_s[plotted(analysis)]
         dots = ax.plot(t, 1e3 * function(t), "o", markersize=size)[0]
         dots.set_gid(f"profile/{name}/samples")
         ax.set_ylabel(label)
