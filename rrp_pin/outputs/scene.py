@@ -76,6 +76,7 @@ class _Scene:
         self.data = arm.model.createData()
         visuals, self.notes = arm.visuals()
         self.q = arm.coordinates.to_q(analysis.q)  # Pinocchio's configurations
+        self.frames = key_frames(len(analysis.t_s))  # the samples the animation keys
         self.pinocchio_viz = MeshcatVisualizer(arm.model, None, visuals)
         self.pinocchio_viz.initViewer(viewer=viewer)
         self.pinocchio_viz.loadViewerModel(ROOT_NODE)
@@ -87,8 +88,7 @@ class _Scene:
         norm = float(np.linalg.norm(force))
         self.force_length_m = 0.45 * self.size_m
         self.force_rotation = y_to(force) if norm > 0.0 else None
-        frames = key_frames(len(analysis.t_s))
-        self.capability = CapabilityDrawing.plan(analysis, frames.tolist(), self.size_m)
+        self.capability = CapabilityDrawing.plan(analysis, self.frames.tolist(), self.size_m)
 
     def extent_points(self) -> Array:
         """Joint origins and tip points over all samples [m], world frame."""
@@ -96,7 +96,7 @@ class _Scene:
 
         model, data = self.arm.model, self.data
         points = [np.zeros(3)]
-        for q in self.q[key_frames(len(self.q))]:
+        for q in self.q[self.frames]:
             pin.forwardKinematics(model, data, q)
             points += [data.oMi[j].translation.copy() for j in range(1, model.njoints)]
         return np.vstack([points, self.analysis.p_m])
@@ -274,7 +274,7 @@ def render_scene(analysis: Analysis, arm: Arm | Robot | None = None) -> Rendered
         scene.place(viewer, scene.q[0], analysis.p_m[0])
         scene.set_camera()
         animation = Animation(default_framerate=ANIMATION_FPS)
-        frames = key_frames(len(analysis.t_s))
+        frames = scene.frames
         times = [*analysis.t_s[frames], analysis.t_s[-1] + END_HOLD_S]
         for i, t in enumerate(times):
             k = frames[min(i, len(frames) - 1)]
