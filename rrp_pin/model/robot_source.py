@@ -13,6 +13,7 @@ so the folder holding ``example-robot-data`` is the package directory.
 from __future__ import annotations
 
 import difflib
+import functools
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -110,6 +111,12 @@ def _is_stub(urdf: Path) -> bool:
 
 def known_robots() -> dict[str, ExampleRobot]:
     """Every robot example-robot-data ships, by every name it is found by, sorted."""
+    return dict(_catalog())
+
+
+@functools.cache
+def _catalog() -> tuple[tuple[str, ExampleRobot], ...]:
+    """The installed files, scanned (every URDF read for stubs) once a process."""
     robots = _share() / "example-robot-data" / "robots"
     urdfs = sorted([*robots.glob("*/urdf/*.urdf"), *robots.glob("*/robots/*.urdf")])
     urdfs = [u for u in urdfs if not _is_stub(u)]
@@ -124,7 +131,7 @@ def known_robots() -> dict[str, ExampleRobot]:
     for urdf in urdfs:
         for name in (urdf.stem, urdf.stem.removesuffix("_robot")):
             found.setdefault(name, ExampleRobot(name, urdf))
-    return dict(sorted(found.items()))
+    return tuple(sorted(found.items()))
 
 
 def resolve_example_robot(name: str) -> tuple[ExampleRobot, list[Path]]:
