@@ -219,9 +219,7 @@ class Task:
 
     def velocity_world(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> Array:
         """Tip velocity [m/s], world frame, at task times ``t_s`` [s], shape ``(..., 3)``."""
-        index, v = self._each(t_s, snap_tol_s, "velocity")
-        directions = np.array([seg.path.direction for seg in self.segments])[index]
-        return v[..., np.newaxis] * directions
+        return self._along_segment(t_s, snap_tol_s, "velocity")
 
     def acceleration(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> Array:
         """Acceleration along the current segment [m/s^2] at task times ``t_s`` [s]."""
@@ -232,9 +230,13 @@ class Task:
 
         At a switch time, the side :meth:`acceleration` gives.
         """
-        index, a = self._each(t_s, snap_tol_s, "acceleration")
+        return self._along_segment(t_s, snap_tol_s, "acceleration")
+
+    def _along_segment(self, t_s: ArrayLike, snap_tol_s: float, value: str) -> Array:
+        """A profile ``value`` at task times, as a world vector along the current segment."""
+        index, size = self._each(t_s, snap_tol_s, value)
         directions = np.array([seg.path.direction for seg in self.segments])[index]
-        return a[..., np.newaxis] * directions
+        return size[..., np.newaxis] * directions
 
     def sample_count(
         self, rate_hz: float, *, merge_tol_s: float = 1e-9, max_samples: int = 1_000_000
