@@ -14,6 +14,7 @@ __all__ = [
     "as_batch",
     "as_finite",
     "as_positive",
+    "as_rest_time",
     "as_vector",
     "check_metres",
     "restore_shape",
@@ -49,6 +50,20 @@ def as_positive(name: str, value: object) -> float:
     number = as_finite(name, value)
     if number <= 0:
         raise InvalidValueError(name, value, "a positive number")
+    return number
+
+
+def as_rest_time(name: str, value: object) -> float:
+    """Return ``value`` as a float if it is a finite number of seconds, 0 or more.
+
+    Raises
+    ------
+    InvalidValueError
+        If it is not a number, not finite or negative.
+    """
+    number = as_finite(name, value)
+    if number < 0:
+        raise InvalidValueError(name, value, "a rest time of 0 s or more")
     return number
 
 

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike
 
-from rrp_pin._validate import as_finite, as_positive, as_vector, check_metres
+from rrp_pin._validate import as_positive, as_rest_time, as_vector, check_metres
 from rrp_pin.errors import InvalidValueError
 from rrp_pin.model.params import ArmParams
 from rrp_pin.model.robot import RobotSpec
@@ -87,10 +87,7 @@ class Case:
         object.__setattr__(self, "via_m", via)
         for name, unit in (("v_max_mps", "v_max"), ("a_max_mps2", "a_max"), ("rate_hz", "rate")):
             object.__setattr__(self, name, as_positive(unit, getattr(self, name)))
-        dwell = as_finite("dwell", self.dwell_s)
-        if dwell < 0:
-            raise InvalidValueError("dwell", self.dwell_s, "a rest time of 0 s or more")
-        object.__setattr__(self, "dwell_s", dwell)
+        object.__setattr__(self, "dwell_s", as_rest_time("dwell", self.dwell_s))
         for name in ("start_m", "end_m"):
             if getattr(self, name) is not None:
                 check_metres(name[:-2], getattr(self, name))

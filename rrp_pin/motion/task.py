@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from rrp_pin._validate import as_finite
+from rrp_pin._validate import as_rest_time
 from rrp_pin.errors import InvalidValueError
 from rrp_pin.motion.path import StraightPath
 from rrp_pin.motion.profile import TrapezoidalProfile
@@ -119,9 +119,7 @@ class Task:
             raise InvalidValueError("points", points.tolist(), "two or more points [x, y, z] [m]")
         if names is None:
             names = ["start", *(f"via[{i}]" for i in range(len(points) - 2)), "end"]
-        dwell = as_finite("dwell", dwell_s)
-        if dwell < 0:
-            raise InvalidValueError("dwell", dwell_s, "a rest time of 0 s or more")
+        dwell = as_rest_time("dwell", dwell_s)
         segments, start, before = [], 0.0, 0.0
         for k in range(1, len(points)):
             path = StraightPath(points[k - 1], points[k])
