@@ -7,15 +7,17 @@ table. Then :func:`make_figures` plots it, :func:`make_scene` draws it in 3D (me
 :func:`report_markdown` writes it up, and :func:`write_artifacts` writes every output
 file. :func:`build_arm` makes the RRP arm from its xacro model; other robots come in
 through a :class:`RobotSpec` as the case's arm (:func:`load_robot`); :func:`envelope` maps
-the RRP arm's efforts over its whole workspace.
+the RRP arm's efforts over its whole workspace; :func:`equations` derives an arm's holding
+efforts symbolically (SymPy) from its URDF.
 
 The package runs in stages, and imports run one way, from the later stage to the earlier:
-:mod:`rrp_pin.model` (robots and their statics) <- :mod:`rrp_pin.motion` (path, profile,
+:mod:`rrp_pin.model` (robots and their statics) <- :mod:`rrp_pin.symbolic` (their
+equations) <- :mod:`rrp_pin.motion` (path, profile,
 joints along it) <- :mod:`rrp_pin.design` (sizing, envelope) <- the case, its config and
 the analysis (:mod:`~rrp_pin.case`, :mod:`~rrp_pin.config`, :mod:`~rrp_pin.analysis`,
 :mod:`~rrp_pin.result`, :mod:`~rrp_pin.describe`) <- :mod:`rrp_pin.outputs` <- the
 command line (:mod:`~rrp_pin.cli`). :mod:`~rrp_pin.errors` serves them all. Importing
-the package loads neither Pinocchio, matplotlib nor meshcat.
+the package loads neither Pinocchio, matplotlib, meshcat nor SymPy.
 """
 
 from rrp_pin.analysis import analyze
@@ -51,6 +53,7 @@ from rrp_pin.outputs import (
     write_artifacts,
 )
 from rrp_pin.result import Analysis, Peak
+from rrp_pin.symbolic import Equations, equations
 
 __all__ = [
     "Analysis",
@@ -61,6 +64,7 @@ __all__ = [
     "Case",
     "ConfigError",
     "Envelope",
+    "Equations",
     "ForcePolytope",
     "InvalidValueError",
     "MissingExtraError",
@@ -85,6 +89,7 @@ __all__ = [
     "analyze",
     "build_arm",
     "envelope",
+    "equations",
     "load_config",
     "load_robot",
     "make_figures",

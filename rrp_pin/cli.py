@@ -63,6 +63,12 @@ def _parser(prog: str) -> argparse.ArgumentParser:
         help="RRP arm: also map the peak holding efforts over the workspace (envelope.png/.csv)",
     )
     parser.add_argument(
+        "--equations",
+        action="store_true",
+        help="also write equations.md: the holding efforts derived symbolically from the URDF "
+        "(always in report.md for the RRP arm)",
+    )
+    parser.add_argument(
         "--timings", action="store_true", help="print the wall time of each stage on stderr"
     )
     parser.add_argument(
@@ -128,6 +134,7 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
         out,
         still=not args.no_still,
         with_envelope=args.envelope,
+        with_equations=args.equations,
         stopwatch=clock,
     )
     for note in written.notes:

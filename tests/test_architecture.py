@@ -26,6 +26,7 @@ ANALYSIS = (
 STAGES = (
     ("foundation", FOUNDATION),
     ("model", ("rrp_pin.model",)),
+    ("symbolic", ("rrp_pin.symbolic",)),
     ("motion", ("rrp_pin.motion",)),
     ("design", ("rrp_pin.design",)),
     ("analysis", (*ANALYSIS, "rrp_pin.describe")),
@@ -150,6 +151,8 @@ def test_every_name_exported_before_the_split_still_works():
 
 
 def test_each_stage_of_several_modules_is_a_subpackage():
-    for _, prefixes in STAGES[1:4] + STAGES[5:6]:
+    subpackages = [p for name, p in STAGES if name not in ("foundation", "analysis", "interface")]
+    assert len(subpackages) == 5
+    for prefixes in subpackages:
         (prefix,) = prefixes
         assert (PACKAGE / prefix.split(".")[1] / "__init__.py").is_file(), prefix

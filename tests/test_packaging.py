@@ -69,7 +69,7 @@ def test_wheel_carries_the_xacro_and_the_installed_package_finds_it(tmp_path):
 def test_importing_the_package_stays_light():
     probe = (
         "import sys, rrp_pin, rrp_pin.cli; "
-        "print(sorted(m for m in ('pinocchio', 'matplotlib', 'meshcat', 'xacro') "
+        "print(sorted(m for m in ('pinocchio', 'matplotlib', 'meshcat', 'xacro', 'sympy') "
         "if m in sys.modules))"
     )
     result = subprocess.run(

@@ -28,13 +28,16 @@
   <xacro:arg name="velocity_theta2" default="1"/>
   <xacro:arg name="velocity_s3" default="0.1"/>
 
-  <xacro:property name="d1" value="$(arg d1)"/>
-  <xacro:property name="s3_max" value="$(arg s3_max)"/>
-  <xacro:property name="a2" value="$(arg a2)"/>
+  <!-- The dimensions and masses are read with xacro.arg() rather than $(arg ...): the same
+       file then also renders with SymPy symbols for these args (rrp_pin.symbolic), while
+       the xacro command line and string args work as before. -->
+  <xacro:property name="d1" value="${xacro.arg('d1')}"/>
+  <xacro:property name="s3_max" value="${xacro.arg('s3_max')}"/>
+  <xacro:property name="a2" value="${xacro.arg('a2')}"/>
   <xacro:property name="r" value="$(arg radius)"/>
-  <xacro:property name="m1" value="$(arg m1)"/>
-  <xacro:property name="m2" value="$(arg m2)"/>
-  <xacro:property name="m3" value="$(arg m3)"/>
+  <xacro:property name="m1" value="${xacro.arg('m1')}"/>
+  <xacro:property name="m2" value="${xacro.arg('m2')}"/>
+  <xacro:property name="m3" value="${xacro.arg('m3')}"/>
 
   <!-- Solid cylinder of mass m and length `length` whose axis is the link's x axis. -->
   <xacro:macro name="cylinder_inertial" params="m length xyz">

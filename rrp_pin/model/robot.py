@@ -105,6 +105,17 @@ class Robot(Efforts):
         return self.coordinates.bounds(self.model)
 
     @property
+    def locked_coordinates(self) -> dict[str, float]:
+        """Each locked joint's held value [rad or m], by name (mimic joints included)."""
+        full = JointCoordinates.of(self.full_model, str(self.urdf_path))
+        held = full.from_q(self._q_full)
+        return {
+            name: float(held[full.names.index(name)])
+            for name in self._locked_names
+            if name in full.names
+        }
+
+    @property
     def urdf_filename(self) -> str:
         """File name of the analysed URDF in an output folder: ``<robot name>.urdf``.
 

@@ -1,9 +1,9 @@
 """Every file a run of ``scripts/analyze.py`` leaves in its output folder, written in one go.
 
-``reactions.csv``, the URDF (``rrp.urdf``, or ``<robot name>.urdf``), the four plots,
-``scene.html``, ``scene.png`` (when a Chromium is found), ``report.md`` and
-``summary.json``. They are written into a staging folder and moved into place only when all
-are complete (:func:`rrp_pin.outputs.files.staged_output`).
+``reactions.csv``, the URDF (``rrp.urdf``, or ``<robot name>.urdf``), the plots,
+``scene.html``, ``scene.png`` (when a Chromium is found), ``report.md``, ``equations.md``
+(when asked for) and ``summary.json``. They are written into a staging folder and moved
+into place only when all are complete (:func:`rrp_pin.outputs.files.staged_output`).
 """
 
 from __future__ import annotations
@@ -18,12 +18,14 @@ from rrp_pin.errors import RenderError
 from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
 from rrp_pin.outputs.envelope_map import ENVELOPE_FILES, envelope_figure, write_envelope_csv
+from rrp_pin.outputs.equations_page import EQUATIONS_MD, equations_markdown
 from rrp_pin.outputs.files import staged_output, write_reactions_csv
 from rrp_pin.outputs.plots import PLOT_FILES, make_figures, save_figures
 from rrp_pin.outputs.report import ReportFiles, report_markdown
 from rrp_pin.outputs.summary import SUMMARY_JSON, summary_json
 from rrp_pin.result import Analysis
 from rrp_pin.stopwatch import Stopwatch
+from rrp_pin.symbolic import Equations
 
 __all__ = ["SCENE_PNG", "Written", "write_artifacts"]
 
@@ -62,6 +64,16 @@ def _without_still(files: ReportFiles, notes: list[str], error: RenderError) -> 
     return replace(files, scene_png=None, scene_note=str(error))
 
 
+def _equations(analysis: Analysis, arm: Arm | Robot) -> Equations:
+    """The arm's equations, with the tip moment's part when the case has a moment."""
+    from rrp_pin.symbolic import equations
+
+    with_moment = any(c != 0.0 for c in analysis.case.moment_world)
+    eqs = equations(arm, moment=with_moment)
+    eqs.check()
+    return eqs
+
+
 def write_artifacts(
     analysis: Analysis,
     arm: Arm | Robot | None = None,
@@ -69,6 +81,7 @@ def write_artifacts(
     *,
     still: bool = True,
     with_envelope: bool = False,
+    with_equations: bool = False,
     stopwatch: Stopwatch | None = None,
 ) -> Written:
     """Write every output of ``analysis`` into ``out_dir``, all or nothing.
@@ -87,6 +100,9 @@ def write_artifacts(
     with_envelope
         Whether to add the workspace envelope (``envelope.png``, ``envelope.csv``); RRP
         arm only.
+    with_equations
+        Whether to write ``equations.md``, the holding efforts derived symbolically
+        (:func:`rrp_pin.equations`). The RRP arm's report shows them in any case.
     stopwatch
         Adds the wall time of the stages (analysis, snapshot, plots, writing) to it.
 
@@ -107,9 +123,16 @@ def write_artifacts(
         raise not_for_robots(arm.spec.name)
     with clock.stage("analysis"):
         analysis.sizing.check()
+    eqs = None
+    if with_equations or isinstance(arm, Arm):
+        with clock.stage("equations"):
+            eqs = _equations(analysis, arm)
+            notes += eqs.notes
     with staged_output(out_dir, optional=[SCENE_PNG]) as staging, contextlib.ExitStack() as jobs:
         with clock.stage("snapshot"):
-            files = ReportFiles(errata=_errata_link(out_dir))
+            files = ReportFiles(
+                errata=_errata_link(out_dir), equations_md=EQUATIONS_MD if with_equations else None
+            )
             still_job = None
             try:
                 rendered = render_scene(analysis, arm)
@@ -149,8 +172,13 @@ def write_artifacts(
         with clock.stage("writing"):
             write_reactions_csv(analysis, staging / "reactions.csv")
             (staging / arm.urdf_filename).write_text(arm.urdf, encoding="utf-8")
-            (staging / "report.md").write_text(report_markdown(analysis, files), encoding="utf-8")
-            names += ["report.md", SUMMARY_JSON]
+            report = report_markdown(analysis, files, eqs)
+            (staging / "report.md").write_text(report, encoding="utf-8")
+            names += ["report.md"]
+            if with_equations and eqs is not None:
+                (staging / EQUATIONS_MD).write_text(equations_markdown(eqs), encoding="utf-8")
+                names += [EQUATIONS_MD]
+            names += [SUMMARY_JSON]
             summary = summary_json(analysis, names)
             (staging / SUMMARY_JSON).write_text(summary, encoding="utf-8")
     return Written(tuple(out_dir / name for name in names), tuple(notes))

@@ -1,6 +1,7 @@
 """``report.md``: the analysis as a report a student can hand in, in the seed's units.
 
-Sections: the case, its segments, the sign convention, the peak efforts, the figures, the
+Sections: the case, its segments, the sign convention, the equations (when derived), the
+peak efforts, the figures, the
 3D still, the sizing, the dynamics (the quasi-static verdict, the motors), the table in
 the layout of the seed's appendix A.1 (plus the poses and totals), and for the seed case
 the comparison with the report, cell by cell, pointing to ``docs/seed-errata.md``.
@@ -10,15 +11,20 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from rrp_pin._markdown import fixed, table, vec
 from rrp_pin.describe import effort_decimals, effort_symbol, peak_values
 from rrp_pin.model.params import ArmParams
+from rrp_pin.outputs.equations_page import equations_section
 from rrp_pin.outputs.plots import PLOT_FILES
 from rrp_pin.outputs.report_dynamics import capacity_section, dynamics_section
 from rrp_pin.outputs.report_tables import data_section, seed_section, sizing_section
 from rrp_pin.outputs.seed_table import is_seed_case
 from rrp_pin.result import Analysis
+
+if TYPE_CHECKING:
+    from rrp_pin.symbolic import Equations
 
 __all__ = ["ReportFiles", "report_markdown"]
 
@@ -49,6 +55,8 @@ class ReportFiles:
         Link to ``docs/seed-errata.md``.
     polytope_n_per_m
         The scale the scene draws the force polytope at [N per m] (``inf``: not drawn).
+    equations_md
+        The equations page, when one was written.
     """
 
     scene_html: str = "scene.html"
@@ -56,6 +64,7 @@ class ReportFiles:
     scene_note: str = ""
     errata: str = "docs/seed-errata.md"
     polytope_n_per_m: float = float("inf")
+    equations_md: str | None = None
 
 
 def _case_section(analysis: Analysis) -> list[str]:
@@ -222,7 +231,21 @@ def _arm_name(analysis: Analysis) -> str:
     return "RRP arm" if isinstance(arm, ArmParams) else f"robot {arm.name}"
 
 
-def report_markdown(analysis: Analysis, files: ReportFiles | None = None) -> str:
+def _equations_section(eqs: Equations | None, files: ReportFiles) -> list[str]:
+    if eqs is None:
+        return []
+    link = (
+        f" The same on its own page: [{files.equations_md}]({files.equations_md})."
+        if (files.equations_md)
+        else ""
+    )
+    section = equations_section(eqs, level=2)
+    return ["## Equations", "", section[0] + link, *section[1:]]
+
+
+def report_markdown(
+    analysis: Analysis, files: ReportFiles | None = None, equations: Equations | None = None
+) -> str:
     """The whole ``report.md`` text for ``analysis``.
 
     Parameters
@@ -232,6 +255,9 @@ def report_markdown(analysis: Analysis, files: ReportFiles | None = None) -> str
     files
         Where the linked files are, relative to the report; the defaults of
         :class:`ReportFiles` when omitted.
+    equations
+        The arm's derived equations (:func:`rrp_pin.equations`), shown after the sign
+        convention; none when omitted.
     """
     files = files or ReportFiles()
     moves = len(analysis.task.segments)
@@ -246,6 +272,7 @@ def report_markdown(analysis: Analysis, files: ReportFiles | None = None) -> str
         *_segments_section(analysis),
         *_warnings_section(analysis),
         *_convention_section(analysis),
+        *_equations_section(equations, files),
         *_peaks_section(analysis),
         *_figures_section(files),
         *sizing_section(analysis),
