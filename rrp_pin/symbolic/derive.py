@@ -108,9 +108,11 @@ def derive(
     tip = pos + rot * (tip_offset_m if tip_offset_m is not None else sympy.zeros(3, 1))
     force_vec = sympy.Matrix(force_symbols)
     moment_vec = sympy.Matrix(moment_symbols)
+    if not q:
+        empty = sympy.zeros(0, 1)
+        return Derived(q, tuple(force_symbols), tuple(moment_symbols), empty, empty, empty, tip)
     gravity = sympy.Matrix([sympy.diff(potential, s) for s in q])
-    jac = tip.jacobian(q)
-    force = -(jac.T * force_vec)
+    force = -(tip.jacobian(q).T * force_vec)
     moment = -(_angular_jacobian(tree, tip_link, poses, values, q).T * moment_vec)
     return Derived(q, tuple(force_symbols), tuple(moment_symbols), gravity, force, moment, tip)
 

@@ -50,6 +50,9 @@ class Equations:
         ``M_x, M_y, M_z`` [N·m] and ``-J_w(q)^T M``, when derived with ``moment=True``.
     values
         Each other symbol's value for this arm (``g`` [m/s²] included), by name.
+    parameters
+        The names among them that are the arm's parameters (the RRP arm's dimensions and
+        masses); none for a robot, whose numbers are in the expressions.
     tip
         The tip point's world position [m], as derived.
     derived
@@ -72,6 +75,7 @@ class Equations:
     moment_symbols: tuple[sympy.Symbol, ...] | None
     moment: sympy.Matrix | None
     values: dict[str, float]
+    parameters: tuple[str, ...]
     tip: sympy.Matrix
     derived: Derived = dataclasses.field(repr=False)
     simplified: tuple[bool, ...]
@@ -124,7 +128,8 @@ class Equations:
         for part, printed, _ in self.parts():
             for index, expr in enumerate(printed, start=1):
                 lhs = effort_latex(index, self.prismatic[index - 1], part)
-                out.append((lhs, latex_of(expr, names, angles), expr))
+                rhs = latex_of(expr, names, angles, decimals=not self.parameters)
+                out.append((lhs, rhs, expr))
         return tuple(out)
 
     def latex(self) -> str:
@@ -151,7 +156,7 @@ class Equations:
             for index, (a, b) in enumerate(zip(printed, derived, strict=True), start=1):
                 if not is_identity(a, b, self.angles):
                     raise ResultCheckError(
-                        f"equations {part}[{index}]", "the printed form differs from the derived"
+                        f"equations {part}[{index}] (printed against derived)", _gap(a - b), 0.0
                     )
 
 
@@ -224,6 +229,7 @@ def equations(
         moment_symbols=derived.moment_symbols if moment else None,
         moment=sympy.Matrix(exprs[2 * n :]) if moment else None,
         values=dict(source.values),
+        parameters=tuple(symbol.name for symbol in source.parameters.values()),
         tip=derived.tip,
         derived=derived,
         simplified=tuple(done),
@@ -231,6 +237,12 @@ def equations(
         derive_s=derive_s,
         simplify_s=simplify_s,
     )
+
+
+def _gap(difference: sympy.Expr) -> float:
+    """``|difference|`` at one arbitrary point: every symbol at 1/2, 1/3, 1/4, ..."""
+    point = {s: 1.0 / (i + 2) for i, s in enumerate(sorted(difference.free_symbols, key=str))}
+    return abs(float(difference.subs(point)))
 
 
 def _exchange(derived: Derived, swap: dict[sympy.Symbol, sympy.Symbol]) -> Derived:

@@ -34,8 +34,9 @@ def is_identity(a: sympy.Expr, b: sympy.Expr, angles: Sequence[sympy.Symbol]) ->
     Returns
     -------
     bool
-        True when the difference reduces to zero; False when it does not (the two differ
-        somewhere), or when it is not of the form above.
+        True when the difference reduces to zero: the two are equal. False when it does
+        not: they differ somewhere (an angle outside ``sin`` and ``cos`` is treated as
+        one more symbol, so such a pair may be reported unequal although equal).
     """
     import sympy
 
@@ -49,18 +50,11 @@ def is_identity(a: sympy.Expr, b: sympy.Expr, angles: Sequence[sympy.Symbol]) ->
         swap[sympy.cos(angle)] = c
         swap[sympy.sin(angle)] = s
     polynomial = sympy.numer(sympy.together(difference.xreplace(swap)))
-    if polynomial.has(*angles):
-        return False
     relations = [c**2 + s**2 - 1 for c, s in zip(cos_vars, sin_vars, strict=True)]
     used = [v for v in (*cos_vars, *sin_vars) if polynomial.has(v)]
     if not used:
         return sympy.expand(polynomial) == 0
     kept = [r for r in relations if r.free_symbols & set(used)]
-    gens = [
-        v
-        for pair in zip(cos_vars, sin_vars, strict=True)
-        for v in pair
-        if v in set().union(*(r.free_symbols for r in kept))
-    ]
+    gens = [v for relation in kept for v in sorted(relation.free_symbols, key=str)]
     _, remainder = sympy.reduced(sympy.expand(polynomial), kept, *gens, order="lex")
     return sympy.expand(remainder) == 0

@@ -58,6 +58,8 @@ def latex_of(
     expr: sympy.Expr,
     names: Mapping[sympy.Symbol, str],
     angles: Mapping[sympy.Symbol, int],
+    *,
+    decimals: bool = False,
 ) -> str:
     r"""``expr`` in LaTeX with ``names`` for symbols and the shorthand for ``angles``.
 
@@ -69,8 +71,44 @@ def latex_of(
         LaTeX of each symbol.
     angles
         Each joint angle symbol's index ``i``, for ``\mathrm{S}_{i}``, ``\mathrm{C}_{i}``.
+    decimals
+        Print a rational whose decimal expansion ends (a URDF's ``0.089159``) as that
+        decimal, exactly, rather than as a fraction.
     """
+    if decimals:
+        expr = _as_decimals(expr)
     return _printer(names, angles).doprint(expr)
+
+
+def _as_decimals(expr: sympy.Expr) -> sympy.Expr:
+    """``expr`` with each terminating rational as a symbol named by its exact decimal.
+
+    A symbol, not a float: a float would be multiplied out with ``sqrt(2)`` and rounded.
+    """
+    import sympy
+
+    swap = {}
+    for number in expr.atoms(sympy.Rational):
+        if number.is_Integer:
+            continue
+        rest, twos = _strip(int(number.q), 2)
+        rest, fives = _strip(rest, 5)
+        if rest != 1:
+            continue
+        places = max(twos, fives)
+        scaled = abs(int(number.p)) * 10**places // int(number.q)
+        digits = str(scaled).rjust(places + 1, "0")
+        decimal = sympy.Symbol(f"{digits[:-places]}.{digits[-places:]}")
+        swap[number] = -decimal if number < 0 else decimal
+    return expr.xreplace(swap)
+
+
+def _strip(n: int, p: int) -> tuple[int, int]:
+    count = 0
+    while n % p == 0:
+        n //= p
+        count += 1
+    return n, count
 
 
 def _printer(names: Mapping[sympy.Symbol, str], angles: Mapping[sympy.Symbol, int]):

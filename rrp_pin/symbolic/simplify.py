@@ -87,19 +87,20 @@ def readable(job: Job) -> tuple[sympy.Expr, bool]:
     if job.loads:
         expanded = sympy.expand(expr)
         form = sympy.Add(
-            *(load * sympy.factor_terms(sympy.trigsimp(expanded.coeff(load))) for load in job.loads)
+            *(
+                load * _pull_common(sympy.expand(sympy.trigsimp(expanded.coeff(load))))
+                for load in job.loads
+            )
         )
     else:
-        form = sympy.trigsimp(expr)
+        form = sympy.expand(sympy.trigsimp(expr))
         if job.masses:
             form = sympy.collect(
-                sympy.expand(form),
+                form,
                 job.masses,
-                func=lambda c: sympy.factor_terms(sympy.trigsimp(c), clear=False),
+                func=lambda c: _pull_common(sympy.trigsimp(c)),
             )
-            form = _pull_common(form)
-        else:
-            form = sympy.factor_terms(form)
+        form = _pull_common(form)
     if form == expr or is_identity(form, expr, job.angles):
         return form, True
     return expr, False
@@ -116,7 +117,7 @@ def _pull_common(expr: sympy.Expr) -> sympy.Expr:
     if not common:
         return expr
     front = sympy.Mul(*common)
-    return sympy.Mul(front, sympy.Add(*(term / front for term in expr.args)), evaluate=False)
+    return front * sympy.Add(*(term / front for term in expr.args))
 
 
 def simplify_within(jobs: Sequence[Job], budget_s: float | None) -> Simplified:
