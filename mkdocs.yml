@@ -16,13 +16,19 @@ nav:
   - Usage: usage.md
   - Theory: theory.md
   - The model: model.md
+  - Equations: equations.md
   - API reference: api.md
   - Seed errata: seed-errata.md
 markdown_extensions:
   - admonition
+  - pymdownx.arithmatex:
+      generic: true
   - tables
   - toc:
       permalink: true
+extra_javascript:
+  - javascripts/mathjax.js
+  - https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js
 plugins:
   - search
   - mkdocstrings:

@@ -34,6 +34,12 @@ def offset_arm() -> rrp_pin.Arm:
     return rrp_pin.build_arm(d1=0.2, s3_max=0.3, a2=0.04, m1=2.0, m2=1.5, m3=4.0)
 
 
+@pytest.fixture(scope="session")
+def rrp_equations(seed_arm: rrp_pin.Arm) -> rrp_pin.Equations:
+    """The seed arm's equations with the moment part, simplified."""
+    return rrp_pin.equations(seed_arm, moment=True)
+
+
 @pytest.fixture(params=["seed", "offset"])
 def arm(
     request: pytest.FixtureRequest, seed_arm: rrp_pin.Arm, offset_arm: rrp_pin.Arm

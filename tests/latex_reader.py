@@ -1,8 +1,8 @@
-"""A reader of the LaTeX rrp-pin prints, written for the tests from the notation alone.
+r"""A reader of the LaTeX rrp-pin prints, written for the tests from the notation alone.
 
-It knows the report's notation (``\\mathrm{C}_{23}`` is ``cos(theta2 + theta3)``, a
+It knows the report's notation (``\mathrm{C}_{23}`` is ``cos(theta2 + theta3)``, a
 decimal is the exact rational it writes) and the few constructs SymPy's printer uses
-(``\\frac``, ``\\left( \\right)``, powers, ``\\cdot 10^{-5}``, ``\\sin{\\left(x \\right)}``),
+(``\frac``, ``\left( \right)``, powers, ``\cdot 10^{-5}``, ``\sin{\left(x \right)}``),
 and nothing of rrp-pin's printer: so reading a printed line back and comparing it with
 the expression tests the printing.
 """
@@ -35,6 +35,7 @@ class LatexReader:
         self.token = re.compile(pattern)
 
     def read(self, text: str) -> sympy.Expr:
+        """The expression ``text`` writes."""
         self.tokens = self._tokens(text)
         self.at = 0
         value = self._sum()

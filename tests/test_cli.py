@@ -11,6 +11,8 @@ import contextlib
 import csv
 import hashlib
 import io
+import json
+import math
 import re
 import subprocess
 import sys
@@ -486,6 +488,8 @@ def test_example_robot_configs_run_with_columns_named_after_the_joints(tmp_path,
     assert "appendix" not in report.lower()
     assert "## Comparison with the report" not in report
     assert "## Data\n" in report
+    assert "## Equations" not in report  # robots: only with --equations
+    assert not (tmp_path / "out" / "equations.md").exists()
 
 
 def _example_urdf(config: Path) -> Path:
@@ -540,12 +544,48 @@ def test_envelope_flag_adds_the_map_and_is_for_the_rrp_arm_only(tmp_path):
     assert not (tmp_path / "robot").exists()
 
 
+def test_equations_flag_writes_the_page_for_a_robot_and_says_what_it_snapped(tmp_path):
+    text = _two_link().replace(
+        '<origin xyz="0.3 0 0"/>', '<origin xyz="0.3 0 0" rpy="0 0 1.5707963"/>'
+    )
+    result = run(
+        "--config", str(_robot_config(tmp_path, text)), "--equations", "--no-still", cwd=tmp_path
+    )
+    assert result.returncode == 0, result.stderr
+    notes = [line for line in result.stderr.splitlines() if line.startswith("note:")]
+    change = abs(1.5707963 - math.pi / 2)
+    assert notes == [
+        f"note: equations: 1 angles of the URDF read as multiples of pi (largest change "
+        f"{change:.2g} rad)"
+    ]
+    assert result.stdout.splitlines()[-1].endswith(
+        "out/report.md, out/equations.md, out/summary.json"
+    )
+    page = (tmp_path / "out" / "equations.md").read_text()
+    assert page.startswith("# Equations of the mimic2\n")
+    assert "| $\\theta_{2}$ | `j2`, revolute joint [rad] |  |" in page
+    assert "`joint t origin rpy[2]: 1.5707963 -> pi/2" in page
+    report = (tmp_path / "out" / "report.md").read_text()
+    assert "The same on its own page: [equations.md](equations.md)." in report
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert "equations.md" in summary["files"]
+
+
 def test_timings_name_every_stage(tmp_path):
     result = run("--timings", "--no-still", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     (line,) = result.stderr.splitlines()
     stages = re.findall(r"(\w+) [\d.]+ s", line)
-    assert stages == ["imports", "model", "analysis", "snapshot", "plots", "writing", "total"]
+    assert stages == [
+        "imports",
+        "model",
+        "analysis",
+        "equations",
+        "snapshot",
+        "plots",
+        "writing",
+        "total",
+    ]
 
 
 def test_bench_script_prints_its_ratios(tmp_path):

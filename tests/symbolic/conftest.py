@@ -1,16 +1,10 @@
-"""Fixtures of the symbolic tests: each derivation made once a test process."""
+"""Fixtures of the symbolic tests: the UR5 derived once a test process."""
 
 from __future__ import annotations
 
 import pytest
 
 import rrp_pin
-
-
-@pytest.fixture(scope="session")
-def rrp_equations(seed_arm: rrp_pin.Arm) -> rrp_pin.Equations:
-    """The RRP arm's equations with the moment part, simplified."""
-    return rrp_pin.equations(seed_arm, moment=True)
 
 
 @pytest.fixture(scope="session")
@@ -21,5 +15,5 @@ def ur5() -> rrp_pin.Robot:
 
 @pytest.fixture(scope="session")
 def ur5_equations(ur5: rrp_pin.Robot) -> rrp_pin.Equations:
-    """The UR5's equations, simplified, angles snapped (the default)."""
-    return rrp_pin.equations(ur5, budget_s=60.0)
+    """The UR5's equations as derived (simplifying takes seconds), angles snapped."""
+    return rrp_pin.equations(ur5, simplify=False)

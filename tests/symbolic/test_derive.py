@@ -1,9 +1,21 @@
+import numpy as np
 import sympy
 from independent import MIMIC
 
 from rrp_pin.symbolic.derive import derive
 from rrp_pin.symbolic.exact import ExactNumbers
 from rrp_pin.symbolic.tree import ExactTree
+
+
+def _zero(expr: sympy.Expr) -> bool:
+    """Whether ``expr`` vanishes to 40 digits at 20 points of its symbols (50-digit arithmetic)."""
+    rng = np.random.default_rng(6)
+    symbols = sorted(expr.free_symbols, key=str)
+    for _ in range(20):
+        point = {s: sympy.Rational(int(rng.integers(-3000, 3000)), 1000) for s in symbols}
+        if abs(expr.evalf(50, subs=point)) > 1e-40:
+            return False
+    return True
 
 
 def test_a_mimic_pair_by_hand():
@@ -24,11 +36,12 @@ def test_a_mimic_pair_by_hand():
     x = sympy.Rational(2, 5) * sympy.cos(q) + sympy.Rational(3, 10) * sympy.cos(outer)
     z = sympy.Rational(2, 5) * sympy.sin(q) + sympy.Rational(3, 10) * sympy.sin(outer)
     gravity = g * (sympy.cos(q) + sympy.Rational(45, 100) * sympy.cos(outer))
-    assert sympy.simplify(d.gravity[0] - gravity) == 0
-    assert sympy.simplify(d.tip - sympy.Matrix([x, 0, z])) == sympy.zeros(3, 1)
-    assert sympy.simplify(d.force[0] + fx * x.diff(q) + fz * z.diff(q)) == 0
-    assert sympy.simplify(d.moment[0] - sympy.Rational(3, 2) * my) == 0
+    assert _zero(d.gravity[0] - gravity)
+    assert all(_zero(c) for c in d.tip - sympy.Matrix([x, 0, z]))
+    assert _zero(d.force[0] + fx * x.diff(q) + fz * z.diff(q))
+    assert _zero(d.moment[0] - sympy.Rational(3, 2) * my)
     assert not d.force[0].has(fy)
+    assert not _zero(d.gravity[0] - gravity * 1.000001)  # the check can fail
 
 
 def test_a_locked_joint_enters_at_its_value_and_its_mimic_follows():
@@ -43,4 +56,4 @@ def test_a_locked_joint_enters_at_its_value_and_its_mimic_follows():
             sympy.Rational(3, 10) * sympy.sin(tenth),
         ]
     )
-    assert sympy.simplify(d.tip - expected) == sympy.zeros(3, 1)
+    assert all(_zero(c) for c in d.tip - expected)

@@ -19,8 +19,11 @@ fx, fy, fz = sympy.symbols("F_x F_y F_z")
 
 
 def _closed_forms():
-    """The RRP arm's efforts by hand: tip P = (s3 c1 c2, s3 s1 c2, d1 + s3 s2), link 2's
-    centre a2/2 and link 3's s3 - s3_max/2 along the arm."""
+    """The RRP arm's efforts by hand.
+
+    The tip is P = (s3 c1 c2, s3 s1 c2, d1 + s3 s2); link 2's centre is a2/2 and link 3's
+    s3 - s3_max/2 along the arm.
+    """
     c1, s1, c2, s2 = sympy.cos(t1), sympy.sin(t1), sympy.cos(t2), sympy.sin(t2)
     jac = sympy.Matrix(
         [
@@ -173,7 +176,6 @@ def test_ur5_equals_pinocchio_exactly_read_and_within_the_snap_bound(ur5, ur5_eq
     fast = snapped.numeric()
     np.testing.assert_allclose(fast.gravity_torques(x), ur5.gravity_torques(x), atol=tol)
     np.testing.assert_allclose(fast.force_torques(x, force), ur5.force_torques(x, force), atol=tol)
-    assert all(snapped.simplified)
     assert snapped.parameters == ()
     assert set(snapped.values) == {"g"}
 
