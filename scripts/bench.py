@@ -2,7 +2,8 @@
 
 The batch API against a per-sample Pinocchio loop and the closed forms, on random
 configurations; batch inverse dynamics against a per-sample ``rnea`` loop; the exact
-force capability of a million poses; then
+force capability of a million poses; the symbolic equations (derivation times, and
+their lambdified functions against the batch API); then
 ``analyze.py`` on the seed case, stage by stage.
 
     .venv/bin/python scripts/bench.py [--configs 200000] [--runs 3]
@@ -89,6 +90,36 @@ def bench_statics(count: int) -> None:
         f"  ratios: loop/batch = {ns['loop'] / ns['batch']:.2f}x, "
         f"batch/closed = {ns['batch'] / ns['closed']:.2f}x; largest difference {worst:.1e}"
     )
+
+
+def bench_equations(count: int, robots: list[str]) -> None:
+    """Time the symbolic route: derive, simplify, lambdify; then evaluate ``count`` configs."""
+    import rrp_pin
+
+    arm = rrp_pin.build_arm()
+    t_derive, eqs = _timed(rrp_pin.equations, arm)
+    t_lambdify, fast = _timed(eqs.numeric)
+    qs = _configurations(count)
+    t_fast, values = _timed(lambda q: fast.gravity_torques(q) + fast.force_torques(q, FORCE), qs)
+    t_batch, batch = _timed(lambda q: arm.gravity_torques(q) + arm.force_torques(q, FORCE), qs)
+    worst = float(np.max(np.abs(values - batch)))
+    print(
+        f"equations of the seed arm (SymPy): derived in {eqs.derive_s:.2f} s, simplified in "
+        f"{eqs.simplify_s:.2f} s ({t_derive:.2f} s in all), lambdified in {t_lambdify:.2f} s"
+    )
+    print(
+        f"  lambdify + cse on {count} configurations: {1e9 * t_fast / count:8.0f} ns/configuration"
+    )
+    print(f"  ratio batch/lambdified = {t_batch / t_fast:.2f}x; largest difference {worst:.1e}")
+    for name in robots:
+        robot = rrp_pin.load_robot(rrp_pin.RobotSpec(example_robot_data=name))
+        t_all, robot_eqs = _timed(rrp_pin.equations, robot)
+        done = sum(robot_eqs.simplified)
+        print(
+            f"  {name} ({len(robot.joint_names)} joints): derived in {robot_eqs.derive_s:.2f} s, "
+            f"simplified {done} of {len(robot_eqs.simplified)} in {robot_eqs.simplify_s:.2f} s "
+            f"(budget 10 s), {t_all:.2f} s in all"
+        )
 
 
 def _rnea_loop(model, qs: np.ndarray, qds: np.ndarray, qdds: np.ndarray) -> np.ndarray:
@@ -205,8 +236,16 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--poses", type=int, default=1_000_000, help="for the capability row")
     parser.add_argument("--warm-ups", type=int, default=1, help="untimed runs first (file cache)")
+    parser.add_argument(
+        "--equations-of",
+        nargs="*",
+        default=[],
+        metavar="ROBOT",
+        help="example-robot-data robots to derive the equations of (e.g. ur5 xarm7)",
+    )
     args = parser.parse_args()
     bench_statics(args.configs)
+    bench_equations(args.configs, args.equations_of)
     bench_dynamics(args.configs)
     bench_capacity(args.poses)
     bench_analyze(args.runs, args.warm_ups)

@@ -7,9 +7,10 @@ equal to the derived expression (:func:`rrp_pin.symbolic.identity.is_identity`);
 that cannot be proven is not used.
 
 SymPy cannot be interrupted, and a 7-joint arm takes minutes. So, with a budget, the
-work runs in a forked child process that sends each form back as soon as it is done; at
-the deadline the child is stopped, and the expressions it had not finished stay as
-derived. Where ``fork`` is not available, the budget is checked between expressions.
+work runs in a forked child process that sends each form back as soon as it is done,
+smallest expression first; at the deadline the child is stopped, and the expressions it
+had not finished stay as derived. Where ``fork`` is not available, the budget is checked
+between expressions.
 """
 
 from __future__ import annotations
@@ -154,17 +155,24 @@ def simplify_within(jobs: Sequence[Job], budget_s: float | None) -> Simplified:
 
 
 def _child(jobs: list[Job], sender: Connection) -> None:
-    for index, job in enumerate(jobs):
-        sender.send((index, *readable(job)))
+    for index in _smallest_first(jobs):
+        sender.send((index, *readable(jobs[index])))
     sender.close()
+
+
+def _smallest_first(jobs: Sequence[Job]) -> list[int]:
+    """Job indices by expression size, so that a budget finishes as many as it can."""
+    import sympy
+
+    return sorted(range(len(jobs)), key=lambda i: sympy.count_ops(jobs[i].expr))
 
 
 def _in_process(jobs: Sequence[Job], budget_s: float | None, start: float) -> Simplified:
     forms = {}
-    for index, job in enumerate(jobs):
+    for index in _smallest_first(jobs):
         if budget_s is not None and time.perf_counter() - start > budget_s:
             break
-        forms[index] = readable(job)
+        forms[index] = readable(jobs[index])
     return _collect(jobs, forms, start)
 
 
