@@ -606,8 +606,9 @@ def test_bench_script_prints_its_ratios(tmp_path):
     assert "largest stage: " in result.stdout
     assert re.search(r"ratio loop/batch = [\d.]+x; largest difference", result.stdout)
     assert re.search(r"force capability of 3000 random poses", result.stdout)
-    assert re.search(r"ratio batch/lambdified = [\d.]+x; largest difference \d\.\de-1[2-9]",
-                     result.stdout)
+    assert re.search(
+        r"ratio batch/lambdified = [\d.]+x; largest difference \d\.\de-1[2-9]", result.stdout
+    )
 
 
 FINGER = """  <link name="finger"><inertial><mass value="0.5"/>
