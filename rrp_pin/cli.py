@@ -7,12 +7,18 @@ unexpected internal error (one line; ``--debug`` shows the traceback).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from rrp_pin.errors import InvalidValueError, ResultCheckError, RRPError
+from rrp_pin.errors import InvalidValueError, RenderError, ResultCheckError, RRPError
 from rrp_pin.stopwatch import Stopwatch
+
+if TYPE_CHECKING:
+    from rrp_pin.case import Case
+    from rrp_pin.outputs.devtools import Devtools
 
 __all__ = ["EXIT_BAD_INPUT", "EXIT_INTERNAL", "main"]
 
@@ -99,6 +105,7 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
     from rrp_pin.config import load_config
     from rrp_pin.design.envelope import not_for_robots
     from rrp_pin.model.params import ArmParams
+    from rrp_pin.outputs.browser import launch_browser
 
     if args.list_robots:
         from rrp_pin.model.robot_source import catalog_lines
@@ -111,6 +118,21 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
     case = load_config(args.config) if args.config is not None else seed_case()
     if args.envelope and not isinstance(case.arm, ArmParams):
         raise not_for_robots(case.arm.name)
+    with contextlib.ExitStack() as stack:
+        browser = None
+        if not args.no_still:
+            with contextlib.suppress(RenderError):  # write_artifacts says why, in one note
+                browser = stack.enter_context(contextlib.closing(launch_browser()))
+        return _analyse_and_write(args, case, browser, clock)
+
+
+def _analyse_and_write(
+    args: argparse.Namespace, case: Case, browser: Devtools | None, clock: Stopwatch
+) -> int:
+    """The run once the case is read and Chromium is starting (on the other core)."""
+    from rrp_pin.model.params import ArmParams
+
+    out: Path = args.out
     with clock.stage("imports"):
         _import_heavy_modules()
         from rrp_pin.analysis import analyze
@@ -135,6 +157,7 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
         still=not args.no_still,
         with_envelope=args.envelope,
         with_equations=args.equations,
+        browser=browser,
         stopwatch=clock,
     )
     for note in written.notes:

@@ -17,10 +17,12 @@ from rrp_pin.design.envelope import envelope, not_for_robots
 from rrp_pin.errors import RenderError
 from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
+from rrp_pin.outputs.devtools import Devtools
 from rrp_pin.outputs.envelope_map import ENVELOPE_FILES, envelope_figure, write_envelope_csv
 from rrp_pin.outputs.equations_page import EQUATIONS_MD, equations_markdown
+from rrp_pin.outputs.figure_job import start_figures
 from rrp_pin.outputs.files import staged_output, write_reactions_csv
-from rrp_pin.outputs.plots import PLOT_FILES, make_figures, save_figures
+from rrp_pin.outputs.plots import PLOT_FILES
 from rrp_pin.outputs.report import ReportFiles, report_markdown
 from rrp_pin.outputs.summary import SUMMARY_JSON, summary_json
 from rrp_pin.result import Analysis
@@ -82,6 +84,7 @@ def write_artifacts(
     still: bool = True,
     with_envelope: bool = False,
     with_equations: bool = False,
+    browser: Devtools | None = None,
     stopwatch: Stopwatch | None = None,
 ) -> Written:
     """Write every output of ``analysis`` into ``out_dir``, all or nothing.
@@ -103,6 +106,9 @@ def write_artifacts(
     with_equations
         Whether to write ``equations.md``, the holding efforts derived symbolically
         (:func:`rrp_pin.equations`). The RRP arm's report shows them in any case.
+    browser
+        A Chromium started early (:func:`rrp_pin.outputs.browser.launch_browser`) for the
+        still, left running; one is started for the still when omitted.
     stopwatch
         Adds the wall time of the stages (analysis, snapshot, plots, writing) to it.
 
@@ -118,17 +124,15 @@ def write_artifacts(
     arm = arm or analysis.arm
     out_dir = Path(out_dir)
     names = ["reactions.csv", arm.urdf_filename, *PLOT_FILES.values(), "scene.html"]
-    notes = []
+    notes: list[str] = []
     if with_envelope and not isinstance(arm, Arm):
         raise not_for_robots(arm.spec.name)
     with clock.stage("analysis"):
         analysis.sizing.check()
-    eqs = None
-    if with_equations or isinstance(arm, Arm):
-        with clock.stage("equations"):
-            eqs = _equations(analysis, arm)
-            notes += eqs.notes
     with staged_output(out_dir, optional=[SCENE_PNG]) as staging, contextlib.ExitStack() as jobs:
+        with clock.stage("plots"):  # drawn on one core while the rest goes on
+            figures = start_figures(analysis, staging)
+            jobs.callback(figures.cancel)
         with clock.stage("snapshot"):
             files = ReportFiles(
                 errata=_errata_link(out_dir), equations_md=EQUATIONS_MD if with_equations else None
@@ -145,16 +149,29 @@ def write_artifacts(
                 files = replace(files, scene_png=None, scene_note=str(error))
                 still = False
             if still:
-                try:  # Chromium renders on the other core while the plots are drawn
+                try:  # Chromium renders while the figures are drawn and the files written
                     still_job = jobs.enter_context(
-                        start_still(staging / "scene.html", staging / SCENE_PNG, time_s=0.0)
+                        start_still(
+                            staging / "scene.html",
+                            staging / SCENE_PNG,
+                            time_s=0.0,
+                            browser=browser,
+                        )
                     )
                 except RenderError as error:
                     files = _without_still(files, notes, error)
             elif files.scene_png is not None:
                 files = replace(files, scene_png=None, scene_note="not asked for")
-        with clock.stage("plots"):
-            save_figures(make_figures(analysis), staging)
+        eqs = None
+        if with_equations or isinstance(arm, Arm):
+            with clock.stage("equations"):
+                eqs = _equations(analysis, arm)
+                notes += eqs.notes
+        with clock.stage("writing"):
+            write_reactions_csv(analysis, staging / "reactions.csv")
+            (staging / arm.urdf_filename).write_text(arm.urdf, encoding="utf-8")
+            if with_equations and eqs is not None:
+                (staging / EQUATIONS_MD).write_text(equations_markdown(eqs), encoding="utf-8")
             if with_envelope and isinstance(arm, Arm):
                 env = envelope(arm, analysis.case.force_world, analysis.case.gravity_world)
                 envelope_figure(env, analysis).savefig(
@@ -162,6 +179,8 @@ def write_artifacts(
                 )
                 write_envelope_csv(env, staging / ENVELOPE_FILES[1])
                 names += ENVELOPE_FILES
+        with clock.stage("plots"):
+            figures.wait()
         with clock.stage("snapshot"):
             if still_job is not None:
                 try:
@@ -170,13 +189,10 @@ def write_artifacts(
                 except RenderError as error:
                     files = _without_still(files, notes, error)
         with clock.stage("writing"):
-            write_reactions_csv(analysis, staging / "reactions.csv")
-            (staging / arm.urdf_filename).write_text(arm.urdf, encoding="utf-8")
             report = report_markdown(analysis, files, eqs)
             (staging / "report.md").write_text(report, encoding="utf-8")
             names += ["report.md"]
             if with_equations and eqs is not None:
-                (staging / EQUATIONS_MD).write_text(equations_markdown(eqs), encoding="utf-8")
                 names += [EQUATIONS_MD]
             names += [SUMMARY_JSON]
             summary = summary_json(analysis, names)

@@ -2,20 +2,32 @@
 
 Chromium is looked up as ``$RRP_PIN_CHROMIUM``, then ``chromium``, ``chromium-browser``,
 ``google-chrome`` on ``PATH``. It runs with no network (every host name fails to resolve),
-no GPU (SwiftShader WebGL) and a fresh profile, so a still depends on the file alone.
+no GPU (SwiftShader WebGL) and a fresh profile, so a still depends on the file alone. It
+is driven over its DevTools pipe (:mod:`rrp_pin.outputs.devtools`): :func:`launch_browser`
+starts it early, so that it is up by the time the scene is written; a still is taken once
+the page says its animation is paused at the wanted time and two frames are drawn.
 """
 
 from __future__ import annotations
 
+import base64
 import os
 import shutil
-import subprocess
 import tempfile
+import threading
 from pathlib import Path
 
 from rrp_pin.errors import RenderError
+from rrp_pin.outputs.devtools import Devtools
 
-__all__ = ["CHROMIUM_ENV", "StillJob", "find_chromium", "render_still", "start_still"]
+__all__ = [
+    "CHROMIUM_ENV",
+    "StillJob",
+    "find_chromium",
+    "launch_browser",
+    "render_still",
+    "start_still",
+]
 
 CHROMIUM_ENV = "RRP_PIN_CHROMIUM"
 """Environment variable that names the Chromium executable to use."""
@@ -35,8 +47,9 @@ _FLAGS = (
     "--hide-scrollbars",
     "--host-resolver-rules=MAP * ~NOTFOUND",
 )
-# Waits for meshcat to have loaded the animation, stops it at the wanted time and hides the
-# control panel; the screenshot is taken when the virtual-time budget runs out.
+_READY = "rrp-pin still ready"
+# Waits for meshcat to have loaded the animation, stops it at the wanted time, hides the
+# control panel and says so on the console; the screenshot follows two frames later.
 _STILL_SCRIPT = """<script>
 (function still(tries) {{
   var animator = viewer.animator;
@@ -44,12 +57,14 @@ _STILL_SCRIPT = """<script>
     animator.pause();
     animator.seek({time_s!r});
     viewer.gui.domElement.style.display = "none";
+    console.log({ready!r});
     return;
   }}
   setTimeout(function () {{ still(tries - 1); }}, 20);
 }})(100);
 </script>
 """
+_TWO_FRAMES = "new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))"
 
 
 def find_chromium() -> Path | None:
@@ -65,70 +80,110 @@ def find_chromium() -> Path | None:
     return None
 
 
+def launch_browser(chromium: Path | None = None) -> Devtools:
+    """Start headless Chromium in the background, for :func:`start_still`.
+
+    Raises
+    ------
+    RenderError
+        If there is no Chromium or it does not start.
+    """
+    chromium = chromium or find_chromium()
+    if chromium is None:
+        raise RenderError(f"no Chromium found; install Debian's chromium or set {CHROMIUM_ENV}")
+    return Devtools(chromium, _FLAGS)
+
+
 class StillJob:
-    """A Chromium rendering a still in the background; :meth:`wait` for the picture.
+    """A still being rendered in the background; :meth:`wait` for the picture.
 
     Made by :func:`start_still`. Use it as a context manager (or call :meth:`close`) so
-    that Chromium is stopped and its temporary folder removed even if the caller fails.
+    that a browser it started is stopped and its files removed even if the caller fails.
     """
 
-    def __init__(self, chromium: Path, page: str, png_path: Path, args: list[str]) -> None:
-        self._chromium = chromium
+    def __init__(
+        self,
+        browser: Devtools,
+        page: str,
+        png_path: Path,
+        size_px: tuple[int, int],
+        *,
+        owns_browser: bool,
+    ) -> None:
+        self._browser = browser
+        self._owns_browser = owns_browser
         self._png_path = Path(png_path)
-        self._work = tempfile.TemporaryDirectory(prefix="rrp-pin-chromium-")
-        work = Path(self._work.name)
-        still_page = work / "still.html"
-        still_page.write_text(page, encoding="utf-8")
-        self._shot = work / "still.png"
-        command = [
-            str(chromium),
-            *_FLAGS,
-            f"--user-data-dir={work / 'profile'}",
-            *args,
-            f"--screenshot={self._shot}",
-            still_page.as_uri(),
-        ]
-        self._errors = (work / "stderr.txt").open("w+", encoding="utf-8")
+        self._work = tempfile.TemporaryDirectory(prefix="rrp-pin-still-")
+        self._page = Path(self._work.name) / "still.html"
+        self._page.write_text(page, encoding="utf-8")
+        self._size_px = size_px
+        self._picture: bytes | None = None
+        self._error: RenderError | None = None
+        self._done = False
+        self._thread: threading.Thread | None = threading.Thread(
+            target=self._render, name="rrp-pin-still", daemon=True
+        )
+        self._thread.start()
+
+    def _render(self) -> None:
+        browser = self._browser
         try:
-            self._process: subprocess.Popen[bytes] | None = subprocess.Popen(
-                command, stdout=subprocess.DEVNULL, stderr=self._errors
+            target = browser.call("Target.createTarget", {"url": "about:blank"})["targetId"]
+            session = browser.call("Target.attachToTarget", {"targetId": target, "flatten": True})[
+                "sessionId"
+            ]
+            width, height = self._size_px
+            metrics = {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False}
+            browser.call("Target.activateTarget", {"targetId": target})
+            browser.call("Emulation.setDeviceMetricsOverride", metrics, session)
+            browser.call("Runtime.enable", None, session)
+            browser.call("Page.navigate", {"url": self._page.as_uri()}, session)
+            browser.wait_event(
+                lambda e: (
+                    e.get("sessionId") == session
+                    and e.get("method") == "Runtime.consoleAPICalled"
+                    and e["params"]["args"][:1] == [{"type": "string", "value": _READY}]
+                )
             )
-        except OSError as error:
-            self.close()
-            raise RenderError(f"{chromium} did not run: {error}") from None
+            browser.call(
+                "Runtime.evaluate", {"expression": _TWO_FRAMES, "awaitPromise": True}, session
+            )
+            shot = browser.call("Page.captureScreenshot", {"format": "png"}, session)
+            self._picture = base64.b64decode(shot["data"])
+            browser.call("Target.closeTarget", {"targetId": target})
+        except RenderError as error:
+            self._error = error
 
     def wait(self, timeout_s: float = 120.0) -> None:
-        """Wait for Chromium and move the picture into place.
+        """Wait for the picture and write it to its place.
 
         Raises
         ------
         RenderError
             If Chromium fails, takes longer than ``timeout_s`` [s] or makes no picture.
         """
-        if self._process is None:
+        if self._thread is None:
             raise RenderError("the still was already collected or cancelled")
+        self._thread.join(timeout_s)
+        if self._thread.is_alive():
+            self.close()
+            raise RenderError(f"{self._browser.chromium} took over {timeout_s:g} s")
+        self._thread = None
         try:
-            code = self._process.wait(timeout=timeout_s)
-        except subprocess.TimeoutExpired:
+            if self._error is not None:
+                raise self._error
+            if not self._picture:
+                raise RenderError(f"{self._browser.chromium} made no picture")
+            self._png_path.write_bytes(self._picture)
+        finally:
             self.close()
-            raise RenderError(f"{self._chromium} took over {timeout_s:g} s") from None
-        self._process = None
-        if code != 0 or not self._shot.is_file() or self._shot.stat().st_size == 0:
-            self._errors.seek(0)
-            last = (self._errors.read().strip().splitlines() or ["no message"])[-1]
-            self.close()
-            raise RenderError(f"{self._chromium} exited {code} without a picture: {last}")
-        shutil.move(self._shot, self._png_path)
-        self.close()
 
     def close(self) -> None:
-        """Stop Chromium if it still runs, and remove the temporary folder."""
-        if getattr(self, "_process", None) is not None:
-            self._process.kill()  # type: ignore[union-attr]
-            self._process.wait()  # type: ignore[union-attr]
-            self._process = None
-        if hasattr(self, "_errors"):
-            self._errors.close()
+        """Stop a browser this job started, and remove the job's files."""
+        if self._owns_browser:
+            self._browser.close()
+            self._owns_browser = False
+        self._thread = None
         self._work.cleanup()
 
     def __enter__(self) -> StillJob:
@@ -144,7 +199,7 @@ def start_still(
     *,
     time_s: float = 0.0,
     size_px: tuple[int, int] = (1000, 750),
-    budget_ms: int = 4000,
+    browser: Devtools | None = None,
     chromium: Path | None = None,
 ) -> StillJob:
     """Start rendering the meshcat page ``html_path`` at animation time ``time_s``.
@@ -159,25 +214,29 @@ def start_still(
         Animation time [s] of the still; the animation is paused there.
     size_px
         Width and height of the picture [px].
-    budget_ms
-        Virtual time [ms] Chromium gives the page before the screenshot.
+    browser
+        A browser from :func:`launch_browser`, left running; a new one (stopped with the
+        job) when omitted.
     chromium
-        The executable; :func:`find_chromium` when omitted.
+        The executable of a new browser; :func:`find_chromium` when omitted.
 
     Raises
     ------
     RenderError
         If there is no Chromium, the file is not a page, or Chromium does not start.
     """
-    chromium = chromium or find_chromium()
-    if chromium is None:
-        raise RenderError(f"no Chromium found; install Debian's chromium or set {CHROMIUM_ENV}")
+    owns = browser is None
+    if owns:
+        chromium = chromium or find_chromium()
+        if chromium is None:
+            raise RenderError(f"no Chromium found; install Debian's chromium or set {CHROMIUM_ENV}")
     page = Path(html_path).read_text(encoding="utf-8")
     if "</body>" not in page:
         raise RenderError(f"{html_path} is not an HTML page with a body")
-    page = page.replace("</body>", _STILL_SCRIPT.format(time_s=float(time_s)) + "</body>", 1)
-    args = [f"--window-size={size_px[0]},{size_px[1]}", f"--virtual-time-budget={budget_ms}"]
-    return StillJob(chromium, page, png_path, args)
+    script = _STILL_SCRIPT.format(time_s=float(time_s), ready=_READY)
+    page = page.replace("</body>", script + "</body>", 1)
+    browser = browser or launch_browser(chromium)
+    return StillJob(browser, page, png_path, size_px, owns_browser=owns)
 
 
 def render_still(
@@ -194,9 +253,9 @@ def render_still(
     html_path, png_path
         As for :func:`start_still`.
     timeout_s
-        Wall time [s] after which Chromium is stopped and the render fails.
+        Wall time [s] after which the render fails.
     **options
-        ``time_s``, ``size_px``, ``budget_ms``, ``chromium`` of :func:`start_still`.
+        ``time_s``, ``size_px``, ``browser``, ``chromium`` of :func:`start_still`.
 
     Raises
     ------

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import colorsys
-import contextlib
 from pathlib import Path
 
 import numpy as np
@@ -13,7 +12,13 @@ from PIL import Image
 
 import rrp_pin
 from rrp_pin.errors import RenderError
-from rrp_pin.outputs.browser import CHROMIUM_ENV, find_chromium, render_still, start_still
+from rrp_pin.outputs.browser import (
+    CHROMIUM_ENV,
+    find_chromium,
+    launch_browser,
+    render_still,
+    start_still,
+)
 from rrp_pin.outputs.scene import scene_html
 
 SIZE = (800, 600)
@@ -40,15 +45,17 @@ def stills(tmp_path_factory, chromium) -> tuple[str, dict[str, Image.Image]]:
     page = folder / "scene.html"
     page.write_text(scene_html(analysis, arm), encoding="utf-8")
     shots = (("first", 0.0), ("again", 0.0), ("last", analysis.t_s[-1]))
-    with contextlib.ExitStack() as jobs:  # the three renders at once, on both cores
+    browsers = [launch_browser(chromium) for _ in shots]  # one each: a hidden tab draws nothing
+    try:
         started = [
-            jobs.enter_context(
-                start_still(page, folder / f"{name}.png", time_s=t, size_px=SIZE, chromium=chromium)
-            )
-            for name, t in shots
+            start_still(page, folder / f"{name}.png", time_s=t, size_px=SIZE, browser=browser)
+            for (name, t), browser in zip(shots, browsers, strict=True)
         ]
         for job in started:
             job.wait()
+    finally:
+        for browser in browsers:
+            browser.close()
     images = {name: Image.open(folder / f"{name}.png").convert("RGB") for name, _ in shots}
     return arm.urdf, images
 
@@ -78,7 +85,7 @@ def test_a_page_without_the_arm_has_none_of_its_colours(tmp_path, chromium):
         " pause() {}, seek() {}}, gui: {domElement: {style: {}}}};</script></body></html>",
         encoding="utf-8",
     )
-    render_still(page, tmp_path / "blank.png", chromium=chromium, size_px=SIZE, budget_ms=200)
+    render_still(page, tmp_path / "blank.png", chromium=chromium, size_px=SIZE)
     blank = Image.open(tmp_path / "blank.png").convert("RGB")
     for rgb in _link_colours(rrp_pin.build_arm().urdf).values():
         assert _pixels_of_hue(blank, rgb) == 0
