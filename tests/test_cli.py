@@ -580,9 +580,9 @@ def test_timings_name_every_stage(tmp_path):
         "imports",
         "model",
         "analysis",
-        "equations",
-        "snapshot",
         "plots",
+        "snapshot",
+        "equations",
         "writing",
         "total",
     ]

@@ -27,7 +27,7 @@ from rrp_pin.outputs.report import ReportFiles, report_markdown
 from rrp_pin.outputs.summary import SUMMARY_JSON, summary_json
 from rrp_pin.result import Analysis
 from rrp_pin.stopwatch import Stopwatch
-from rrp_pin.symbolic import Equations
+from rrp_pin.symbolic.text import EquationsText, text_of
 
 __all__ = ["SCENE_PNG", "Written", "write_artifacts"]
 
@@ -66,14 +66,22 @@ def _without_still(files: ReportFiles, notes: list[str], error: RenderError) -> 
     return replace(files, scene_png=None, scene_note=str(error))
 
 
-def _equations(analysis: Analysis, arm: Arm | Robot) -> Equations:
-    """The arm's equations, with the tip moment's part when the case has a moment."""
-    from rrp_pin.symbolic import equations
+def _equations(analysis: Analysis, arm: Arm | Robot) -> EquationsText:
+    """The arm's equations (with the tip moment's part when the case has a moment).
+
+    The RRP arm's come from the cache of :mod:`rrp_pin.symbolic.cache`; a robot's are
+    derived and checked.
+    """
+    from rrp_pin.symbolic.cache import rrp_equations_text
 
     with_moment = any(c != 0.0 for c in analysis.case.moment_world)
+    if isinstance(arm, Arm):
+        return rrp_equations_text(arm, moment=with_moment)
+    from rrp_pin.symbolic import equations
+
     eqs = equations(arm, moment=with_moment)
     eqs.check()
-    return eqs
+    return text_of(eqs)
 
 
 def write_artifacts(

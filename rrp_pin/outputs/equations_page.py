@@ -1,8 +1,9 @@
 """The derived equations as Markdown: ``equations.md``, and the section of ``report.md``.
 
 Math is written for GitHub and for the docs site (MkDocs with ``pymdownx.arithmatex``):
-``$...$`` inline and one ``$$`` block per equation. The page holds no timings, so the
-same arm always gives the same text.
+``$...$`` inline and one ``$$`` block per equation. The page is made from the plain text
+of a derivation (:class:`~rrp_pin.symbolic.text.EquationsText`), without SymPy, and holds
+no timings, so the same arm always gives the same page.
 """
 
 from __future__ import annotations
@@ -10,11 +11,9 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from rrp_pin._markdown import table
-from rrp_pin.symbolic.latex import effort_latex, latex_of
-from rrp_pin.symbolic.seed_forms import seed_residuals
 
 if TYPE_CHECKING:
-    from rrp_pin.symbolic.equations import Equations
+    from rrp_pin.symbolic.text import EquationsText
 
 __all__ = ["EQUATIONS_MD", "equations_markdown", "equations_section"]
 
@@ -37,11 +36,11 @@ _PARTS = {
 }
 
 
-def equations_section(eqs: Equations, level: int = 2) -> list[str]:
+def equations_section(eqs: EquationsText, level: int = 2) -> list[str]:
     """The equations as Markdown lines under headings of ``level`` and deeper."""
-    names = eqs.latex_names()
-    rrp = eqs.name == "RRP arm"
+    rrp = bool(eqs.residuals)
     head = "#" * level
+    moment = any(part == "M" for part, _, _ in eqs.lines)
     lines = [
         "Holding efforts (what each joint applies to keep the arm still), derived by "
         "rrp-pin in SymPy from the URDF"
@@ -53,21 +52,19 @@ def equations_section(eqs: Equations, level: int = 2) -> list[str]:
         + ". Shorthand: "
         "$\\mathrm{C}_{i} = \\cos\\theta_i$, $\\mathrm{S}_{i} = \\sin\\theta_i$, "
         "$\\mathrm{C}_{ij} = \\cos(\\theta_i + \\theta_j)$. The total is "
-        "$\\tau = \\tau^{(g)} + \\tau^{(F)}" + (" + \\tau^{(M)}$." if eqs.moment else "$."),
+        "$\\tau = \\tau^{(g)} + \\tau^{(F)}" + (" + \\tau^{(M)}$." if moment else "$."),
         "",
     ]
     rows = []
-    for symbol, slides in zip(eqs.q, eqs.prismatic, strict=True):
+    for latex, name, slides in eqs.joints:
         kind = "prismatic joint [m]" if slides else "revolute joint [rad]"
-        rows.append((f"${names[symbol]}$", f"`{symbol.name}`, {kind}", ""))
-    for name, value in eqs.values.items():
+        rows.append((f"${latex}$", f"`{name}`, {kind}", ""))
+    for latex, name in eqs.parameters:
         meaning, unit = _MEANING.get(name, (name, ""))
-        shown = names[next(s for s in names if s.name == name)]
-        rows.append((f"${shown}$", meaning, f"{value:g} {unit}"))
+        rows.append((f"${latex}$", meaning, f"{eqs.values[name]:g} {unit}"))
     lines += table(["symbol", "meaning", "value"], rows)
     by_part: dict[str, list[str]] = {}
-    for lhs, rhs, _ in eqs.latex_lines():
-        part = lhs.rsplit("(", 1)[1][0]
+    for part, lhs, rhs in eqs.lines:
         by_part.setdefault(part, []).append(f"$$\n{lhs} = {rhs}\n$$")
     for part, blocks in by_part.items():
         title, seed, formula = _PARTS[part]
@@ -80,13 +77,13 @@ def equations_section(eqs: Equations, level: int = 2) -> list[str]:
     return lines
 
 
-def equations_markdown(eqs: Equations) -> str:
+def equations_markdown(eqs: EquationsText) -> str:
     """The whole ``equations.md`` page."""
     lines = [f"# Equations of the {eqs.name}", "", *equations_section(eqs, level=1)]
     return "\n".join(lines).rstrip() + "\n"
 
 
-def _proof_lines(eqs: Equations) -> list[str]:
+def _proof_lines(eqs: EquationsText) -> list[str]:
     done, total = sum(eqs.simplified), len(eqs.simplified)
     if done == total:
         proof = (
@@ -101,25 +98,22 @@ def _proof_lines(eqs: Equations) -> list[str]:
         )
     lines = [proof]
     if eqs.snaps:
-        largest = max(s.change_rad for s in eqs.snaps)
         lines += [
             "",
             f"{len(eqs.snaps)} angles of the URDF were read as multiples of π (the largest "
-            f"change {largest:.2g} rad): " + "; ".join(f"`{s}`" for s in eqs.snaps) + ".",
+            f"change {eqs.largest_snap_rad:.2g} rad): "
+            + "; ".join(f"`{s}`" for s in eqs.snaps)
+            + ".",
         ]
     return [*lines, ""]
 
 
-def _against_the_report(eqs: Equations, head: str) -> list[str]:
-    names = eqs.latex_names()
-    angles = {s: i for i, s in enumerate(eqs.q, start=1) if not eqs.prismatic[i - 1]}
-    rows = []
-    for item in seed_residuals(eqs):
-        lhs = effort_latex(item.index, eqs.prismatic[item.index - 1], item.part)
-        residual = latex_of(item.residual, names, angles)
-        verdict = "equal" if item.agrees else "differs"
-        rows.append((item.where, f"${lhs}$", f"${residual}$", verdict))
-    lines = [
+def _against_the_report(eqs: EquationsText, head: str) -> list[str]:
+    rows = [
+        (where, f"${lhs}$", f"${residual}$", "equal" if agrees else "differs")
+        for where, lhs, residual, agrees in eqs.residuals
+    ]
+    return [
         f"{head}# Against the report",
         "",
         "Derived minus the report's expression, at $a_{2} = 0$ (the report's link 2 at "
@@ -128,4 +122,3 @@ def _against_the_report(eqs: Equations, head: str) -> list[str]:
         "",
         *table(["report", "effort", "derived − report", "verdict"], rows),
     ]
-    return lines

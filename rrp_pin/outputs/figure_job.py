@@ -4,6 +4,10 @@ matplotlib is pure CPU work for one core; on Linux the figures go to a child mad
 ``fork`` (it shares the analysis without copying it, and imports matplotlib itself), so
 that the scene's still, the equations and the tables use the other core meanwhile. Where
 ``fork`` is not available they are drawn in this process when the job starts.
+
+Pinocchio's parallel RNEA (OpenMP) does not survive a fork, so everything the figures
+read that the analysis computes on first use is computed here, before the fork; and a
+child that does not answer within a time limit is stopped and reported.
 """
 
 from __future__ import annotations
@@ -34,6 +38,14 @@ def _draw(analysis: Analysis, folder: Path, sender: Connection) -> None:
         sender.close()
 
 
+def _compute_first(analysis: Analysis) -> None:
+    """Evaluate the analysis's lazy results the figures read (Pinocchio runs them)."""
+    for part in (analysis, analysis.fine):
+        if part is not None:
+            _ = part.dynamic, part.joint_velocity, part.total
+    _ = analysis.capacity, analysis.quasi_static, analysis.telling_samples
+
+
 class FigureJob:
     """Figures being drawn into a folder; :meth:`wait` until they are all saved."""
 
@@ -43,22 +55,27 @@ class FigureJob:
         if not fork:
             save_figures(make_figures(analysis), folder)
             return
+        _compute_first(analysis)
         context = multiprocessing.get_context("fork")
         self._receiver, sender = context.Pipe(duplex=False)
         self._process = context.Process(target=_draw, args=(analysis, folder, sender))
         self._process.start()
         sender.close()
 
-    def wait(self) -> None:
+    def wait(self, timeout_s: float = 300.0) -> None:
         """Wait for the figures.
 
         Raises
         ------
         RuntimeError
-            If drawing them failed (the child's error, in one line).
+            If drawing them failed (the child's error, in one line) or took over
+            ``timeout_s`` [s].
         """
         if self._process is None:
             return
+        if not self._receiver.poll(timeout_s):
+            self.cancel()
+            raise RuntimeError(f"the figures took over {timeout_s:g} s")
         try:
             self._error = self._receiver.recv()
         except EOFError:

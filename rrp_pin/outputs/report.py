@@ -24,7 +24,7 @@ from rrp_pin.outputs.seed_table import is_seed_case
 from rrp_pin.result import Analysis
 
 if TYPE_CHECKING:
-    from rrp_pin.symbolic import Equations
+    from rrp_pin.symbolic.text import EquationsText
 
 __all__ = ["ReportFiles", "report_markdown"]
 
@@ -231,7 +231,7 @@ def _arm_name(analysis: Analysis) -> str:
     return "RRP arm" if isinstance(arm, ArmParams) else f"robot {arm.name}"
 
 
-def _equations_section(eqs: Equations | None, files: ReportFiles) -> list[str]:
+def _equations_section(eqs: EquationsText | None, files: ReportFiles) -> list[str]:
     if eqs is None:
         return []
     link = (
@@ -244,7 +244,7 @@ def _equations_section(eqs: Equations | None, files: ReportFiles) -> list[str]:
 
 
 def report_markdown(
-    analysis: Analysis, files: ReportFiles | None = None, equations: Equations | None = None
+    analysis: Analysis, files: ReportFiles | None = None, equations: EquationsText | None = None
 ) -> str:
     """The whole ``report.md`` text for ``analysis``.
 
@@ -256,8 +256,8 @@ def report_markdown(
         Where the linked files are, relative to the report; the defaults of
         :class:`ReportFiles` when omitted.
     equations
-        The arm's derived equations (:func:`rrp_pin.equations`), shown after the sign
-        convention; none when omitted.
+        The text of the arm's derived equations (``text_of(rrp_pin.equations(arm))``),
+        shown after the sign convention; none when omitted.
     """
     files = files or ReportFiles()
     moves = len(analysis.task.segments)

@@ -6,15 +6,13 @@ path as a thin tube, the tip force as an arrow from the tip along the force, and
 frame (x red, y green, z blue). A meshcat animation moves the arm, the markers and the arrow
 along the samples, and plays when the file is opened. The camera frames the whole move.
 
-meshcat makes the snapshot through its own server, which :func:`scene_html` starts as a
-subprocess on loopback for the few tenths of a second it needs, and stops again.
+meshcat makes the snapshot with its own server's code, run in this process without a
+server (:mod:`rrp_pin.outputs.meshcat_window`).
 """
 
 from __future__ import annotations
 
-import contextlib
 import html
-import io
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -33,6 +31,7 @@ from rrp_pin.outputs.meshcat_parts import (
     pose,
     y_to,
 )
+from rrp_pin.outputs.meshcat_window import RecordingWindow
 from rrp_pin.outputs.scene_capability import CapabilityDrawing
 from rrp_pin.result import Analysis
 
@@ -266,8 +265,7 @@ def render_scene(analysis: Analysis, arm: Arm | Robot | None = None) -> Rendered
     from meshcat.animation import Animation
 
     arm = arm or analysis.arm
-    with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its server's URL
-        viewer = meshcat.Visualizer()
+    viewer = meshcat.Visualizer(window=RecordingWindow())
     try:
         scene = _Scene(analysis, arm, viewer)
         scene.draw_static()
@@ -289,7 +287,3 @@ def render_scene(analysis: Analysis, arm: Arm | Robot | None = None) -> Rendered
         raise RenderError(
             f"the 3D scene could not be drawn ({' '.join(str(error).split())})"
         ) from None
-    finally:
-        process = viewer.window.server_proc
-        process.kill()
-        process.wait()

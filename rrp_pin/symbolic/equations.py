@@ -21,6 +21,7 @@ from rrp_pin.symbolic.latex import effort_latex, latex_of, symbol_latex
 from rrp_pin.symbolic.numeric import NumericEquations, lambdified
 from rrp_pin.symbolic.simplify import Job, simplify_within
 from rrp_pin.symbolic.sources import source_of
+from rrp_pin.symbolic.text import notes_on
 
 if TYPE_CHECKING:
     import sympy
@@ -91,19 +92,8 @@ class Equations:
     @property
     def notes(self) -> tuple[str, ...]:
         """One line each on what was snapped and what could not be simplified in time."""
-        out = []
-        if self.snaps:
-            largest = max(s.change_rad for s in self.snaps)
-            out.append(
-                f"equations: {len(self.snaps)} angles of the URDF read as multiples of pi "
-                f"(largest change {largest:.2g} rad)"
-            )
-        if not all(self.simplified):
-            out.append(
-                f"equations: {sum(self.simplified)} of {len(self.simplified)} expressions "
-                f"simplified within the budget; the others are shown as derived"
-            )
-        return tuple(out)
+        largest = max((s.change_rad for s in self.snaps), default=0.0)
+        return notes_on(len(self.snaps), largest, self.simplified)
 
     def parts(self) -> tuple[tuple[str, sympy.Matrix, sympy.Matrix], ...]:
         """``(part, printed, derived)`` for ``g``, ``F`` and, if derived, ``M``."""

@@ -23,7 +23,7 @@ from rrp_pin.symbolic.tree import ExactTree
 if TYPE_CHECKING:
     import sympy
 
-__all__ = ["RRP_PARAMETERS", "Source", "source_of"]
+__all__ = ["RRP_PARAMETERS", "Source", "gravity_magnitude", "source_of"]
 
 RRP_PARAMETERS = ("d1", "s3_max", "a2", "m1", "m2", "m3")
 """The RRP arm's parameters that stay symbols in its equations."""
@@ -84,7 +84,14 @@ def source_of(arm: Arm | Robot, snap_tol_rad: float | None) -> Source:
     raise InvalidValueError("arm", type(arm).__name__, "an Arm (build_arm) or a Robot (load_robot)")
 
 
-def _gravity(arm: Arm | Robot) -> float:
+def gravity_magnitude(arm: Arm | Robot) -> float:
+    """The magnitude of the model's gravity [m/s²], which must point along -z.
+
+    Raises
+    ------
+    InvalidValueError
+        If it does not.
+    """
     x, y, z = (float(c) for c in arm.model.gravity.linear)
     if x or y or z >= 0:
         raise InvalidValueError(
@@ -100,7 +107,7 @@ def _rrp(arm: Arm, snap_tol_rad: float | None) -> Source:
     numbers = ExactNumbers(rendered, snap_tol_rad)
     tree = ExactTree.read(render_with(rendered), numbers, "rrp.urdf.xacro")
     values = {name: float(getattr(arm.params, name)) for name in RRP_PARAMETERS}
-    values["g"] = _gravity(arm)
+    values["g"] = gravity_magnitude(arm)
     plain = {symbol: sympy.Symbol(name) for name, symbol in rendered.items()}
     return Source(
         "RRP arm",
@@ -142,6 +149,6 @@ def _robot(robot: Robot, snap_tol_rad: float | None) -> Source:
         offset,
         locked,
         {},
-        {"g": _gravity(robot)},
+        {"g": gravity_magnitude(robot)},
         numbers,
     )

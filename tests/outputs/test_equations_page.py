@@ -7,12 +7,13 @@ from independent import MIMIC
 
 import rrp_pin
 from rrp_pin.outputs.equations_page import equations_markdown, equations_section
+from rrp_pin.symbolic.text import text_of
 
 DOCS_PAGE = Path(__file__).resolve().parents[2] / "docs" / "equations.md"
 
 
 def test_the_rrp_page_shows_the_six_lines_the_values_and_the_report(rrp_equations):
-    page = equations_markdown(rrp_equations)
+    page = equations_markdown(text_of(rrp_equations))
     assert page.startswith("# Equations of the RRP arm\n")
     for lhs, rhs, _ in rrp_equations.latex_lines():
         assert f"$$\n{lhs} = {rhs}\n$$" in page
@@ -33,7 +34,7 @@ def test_a_robot_page_has_no_report_comparison_and_says_what_was_not_simplified(
     path.write_text(MIMIC.format(kind="revolute"))
     robot = rrp_pin.load_robot(rrp_pin.RobotSpec(urdf=str(path), tip_frame="tip"))
     eqs = rrp_pin.equations(robot, simplify=False)
-    page = equations_markdown(eqs)
+    page = equations_markdown(text_of(eqs))
     assert page.startswith("# Equations of the mimic2\n")
     assert "Against the report" not in page
     assert "0 of 2 lines are simplified" in page
@@ -42,13 +43,13 @@ def test_a_robot_page_has_no_report_comparison_and_says_what_was_not_simplified(
 
 @pytest.mark.parametrize("level", [1, 2])
 def test_the_section_nests_under_its_level(rrp_equations, level):
-    lines = equations_section(rrp_equations, level)
+    lines = equations_section(text_of(rrp_equations), level)
     assert "#" * (level + 1) + " Gravity" in lines
     assert "#" * (level + 1) + " Against the report" in lines
 
 
 def test_the_docs_page_is_the_seed_runs_equations_md(seed_arm):
-    expected = equations_markdown(rrp_pin.equations(seed_arm))
+    expected = equations_markdown(text_of(rrp_pin.equations(seed_arm)))
     assert DOCS_PAGE.read_text(encoding="utf-8") == expected, (
         "docs/equations.md is stale: run scripts/analyze.py --equations and copy "
         "out/equations.md to docs/"

@@ -1,0 +1,31 @@
+"""Figures drawn in a forked process are the figures drawn here."""
+
+import pytest
+
+import rrp_pin
+from rrp_pin.outputs import figure_job
+from rrp_pin.outputs.figure_job import FigureJob, start_figures
+from rrp_pin.outputs.plots import PLOT_FILES
+
+
+@pytest.mark.parametrize("fork", [True, False])
+def test_a_fresh_analysis_is_drawn_the_same_in_a_child_and_here(tmp_path, seed_arm, fork):
+    fresh = rrp_pin.analyze(rrp_pin.Case(), seed_arm)  # nothing computed on first use yet
+    forked, here = tmp_path / "forked", tmp_path / "here"
+    forked.mkdir()
+    here.mkdir()
+    job = FigureJob(fresh, forked, fork=fork)
+    job.wait(timeout_s=120)
+    FigureJob(rrp_pin.analyze(rrp_pin.Case(), seed_arm), here, fork=False).wait()
+    for name in PLOT_FILES.values():
+        assert (forked / name).read_bytes() == (here / name).read_bytes(), name
+
+
+def test_a_failure_in_the_child_is_one_line_in_the_parent(tmp_path, seed_arm, monkeypatch):
+    def broken(*_args, **_kwargs):
+        raise ValueError("no figures today")
+
+    monkeypatch.setattr(figure_job, "make_figures", broken)
+    job = start_figures(rrp_pin.analyze(rrp_pin.Case(), seed_arm), tmp_path)
+    with pytest.raises(RuntimeError, match=r"^the figures failed: ValueError: no figures today \("):
+        job.wait(timeout_s=120)
