@@ -18,7 +18,7 @@ from rrp_pin.stopwatch import Stopwatch
 
 if TYPE_CHECKING:
     from rrp_pin.case import Case
-    from rrp_pin.outputs.devtools import Devtools
+    from rrp_pin.outputs.viewer_tab import Browser
 
 __all__ = ["EXIT_BAD_INPUT", "EXIT_INTERNAL", "main"]
 
@@ -89,8 +89,7 @@ def _parser(prog: str) -> argparse.ArgumentParser:
 def _import_heavy_modules() -> None:
     """Import Pinocchio and meshcat in one timed stage.
 
-    matplotlib is left to the plots stage: it is imported while Chromium renders the
-    still on the other core.
+    matplotlib is left to the process that draws the figures (forked in the plots stage).
     """
     import meshcat  # noqa: F401
     import pinocchio  # noqa: F401
@@ -127,7 +126,7 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
 
 
 def _analyse_and_write(
-    args: argparse.Namespace, case: Case, browser: Devtools | None, clock: Stopwatch
+    args: argparse.Namespace, case: Case, browser: Browser | None, clock: Stopwatch
 ) -> int:
     """The run once the case is read and Chromium is starting (on the other core)."""
     from rrp_pin.model.params import ArmParams

@@ -196,10 +196,21 @@ def bench_polytopes(jacobians: np.ndarray, bias: np.ndarray, limits: np.ndarray)
     )
 
 
-def _analyze_once(out: Path) -> tuple[float, dict[str, float]]:
+_BARE = "import pinocchio, meshcat, matplotlib.pyplot"
+
+
+def _analyze_once(out: Path, config: Path | None = None) -> tuple[float, dict[str, float]]:
     start = time.perf_counter()
+    extra = ["--config", str(config)] if config is not None else []
     done = subprocess.run(
-        [sys.executable, str(ROOT / "scripts" / "analyze.py"), "--out", str(out), "--timings"],
+        [
+            sys.executable,
+            str(ROOT / "scripts" / "analyze.py"),
+            "--out",
+            str(out),
+            "--timings",
+            *extra,
+        ],
         capture_output=True,
         text=True,
         check=True,
@@ -210,19 +221,44 @@ def _analyze_once(out: Path) -> tuple[float, dict[str, float]]:
     return wall, stages
 
 
-def bench_analyze(runs: int, warm_ups: int = 1) -> None:
-    """Time ``analyze.py`` on the seed case ``runs`` times, after ``warm_ups`` untimed runs."""
+def _bare_imports() -> float:
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-c", _BARE], check=True)
+    return time.perf_counter() - start
+
+
+def bench_analyze(runs: int, warm_ups: int = 1, robot: bool = True) -> None:
+    """Time ``analyze.py`` on the seed case and the UR5 example, and the bare imports.
+
+    Each ``runs`` times, interleaved, after ``warm_ups`` untimed runs of each case.
+    """
+    ur5 = ROOT / "docs" / "examples" / "ur5.toml"
     with tempfile.TemporaryDirectory() as work:
         for k in range(warm_ups):
             _analyze_once(Path(work) / f"warm-up{k}")
-        results = [_analyze_once(Path(work) / f"run{k}") for k in range(runs)]
+            if robot:
+                _analyze_once(Path(work) / f"warm-up-ur5{k}", ur5)
+        results, robot_walls, bare = [], [], []
+        for k in range(runs):
+            results.append(_analyze_once(Path(work) / f"run{k}"))
+            bare.append(_bare_imports())
+            if robot:
+                robot_walls.append(_analyze_once(Path(work) / f"ur5-{k}", ur5)[0])
     walls = [wall for wall, _ in results]
     median = statistics.median(walls)
     stages = results[walls.index(median)][1]
     total = stages.pop("total")
     outside = median - total
+    bare_median = statistics.median(bare)
     print(f"analyze.py on the seed case, every artefact, {runs} runs after {warm_ups} warm-ups:")
     print(f"  wall: median {median:.2f} s (min {min(walls):.2f}, max {max(walls):.2f})")
+    print(
+        f"  bare imports ({_BARE}): median {bare_median:.2f} s; "
+        f"ratio analyze/bare = {median / bare_median:.2f}x"
+    )
+    if robot_walls:
+        ur5_median = statistics.median(robot_walls)
+        print(f"  the UR5 example (docs/examples/ur5.toml): median {ur5_median:.2f} s")
     print(f"  stages of the median run: python start and exit {outside:.2f} s, ", end="")
     print(", ".join(f"{name} {s:.2f} s" for name, s in stages.items()))
     top = max(stages, key=stages.get)
@@ -243,12 +279,13 @@ def main() -> None:
         metavar="ROBOT",
         help="example-robot-data robots to derive the equations of (e.g. ur5 xarm7)",
     )
+    parser.add_argument("--no-robot", action="store_true", help="skip the UR5 example's runs")
     args = parser.parse_args()
     bench_statics(args.configs)
     bench_equations(args.configs, args.equations_of)
     bench_dynamics(args.configs)
     bench_capacity(args.poses)
-    bench_analyze(args.runs, args.warm_ups)
+    bench_analyze(args.runs, args.warm_ups, robot=not args.no_robot)
 
 
 if __name__ == "__main__":

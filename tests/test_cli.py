@@ -594,6 +594,7 @@ def test_bench_script_prints_its_ratios(tmp_path):
             sys.executable,
             str(ROOT / "scripts" / "bench.py"),
             *["--configs", "3000", "--runs", "1", "--warm-ups", "0", "--poses", "3000"],
+            "--no-robot",
         ],
         cwd=tmp_path,
         capture_output=True,
@@ -604,6 +605,7 @@ def test_bench_script_prints_its_ratios(tmp_path):
     assert re.search(r"ratios: loop/batch = [\d.]+x, batch/closed = [\d.]+x", result.stdout)
     assert re.search(r"largest difference \d\.\de-1[2-9]", result.stdout)
     assert "largest stage: " in result.stdout
+    assert re.search(r"ratio analyze/bare = [\d.]+x", result.stdout)
     assert re.search(r"ratio loop/batch = [\d.]+x; largest difference", result.stdout)
     assert re.search(r"force capability of 3000 random poses", result.stdout)
     assert re.search(

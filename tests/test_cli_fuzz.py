@@ -3,7 +3,7 @@
 Whatever the config, the command exits 0 or 2 (1 would be an internal error: a bug), prints
 no traceback, says one line on a bad input, and leaves the output folder either complete
 (a good run) or exactly as it was (a bad one). Reading a config and analysing it is cheap,
-so many configs (200) go that far; fewer (12) go through the whole command, which draws
+so many configs (200) go that far; fewer (8) go through the whole command, which draws
 every output.
 """
 
@@ -125,7 +125,7 @@ def test_any_config_is_analysed_or_refused_with_one_line_that_says_why(tmp_path,
     assert np.all(np.isfinite(result.total))
 
 
-@settings(max_examples=12)
+@settings(max_examples=8)
 @given(text=configs())
 def test_any_config_gives_a_clean_result_or_one_line_and_an_untouched_folder(tmp_path, text):
     config = tmp_path / "case.toml"

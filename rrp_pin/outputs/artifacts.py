@@ -17,7 +17,6 @@ from rrp_pin.design.envelope import envelope, not_for_robots
 from rrp_pin.errors import RenderError
 from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
-from rrp_pin.outputs.devtools import Devtools
 from rrp_pin.outputs.envelope_map import ENVELOPE_FILES, envelope_figure, write_envelope_csv
 from rrp_pin.outputs.equations_page import EQUATIONS_MD, equations_markdown
 from rrp_pin.outputs.figure_job import start_figures
@@ -25,6 +24,7 @@ from rrp_pin.outputs.files import staged_output, write_reactions_csv
 from rrp_pin.outputs.plots import PLOT_FILES
 from rrp_pin.outputs.report import ReportFiles, report_markdown
 from rrp_pin.outputs.summary import SUMMARY_JSON, summary_json
+from rrp_pin.outputs.viewer_tab import Browser
 from rrp_pin.result import Analysis
 from rrp_pin.stopwatch import Stopwatch
 from rrp_pin.symbolic.text import EquationsText, text_of
@@ -92,7 +92,7 @@ def write_artifacts(
     still: bool = True,
     with_envelope: bool = False,
     with_equations: bool = False,
-    browser: Devtools | None = None,
+    browser: Browser | None = None,
     stopwatch: Stopwatch | None = None,
 ) -> Written:
     """Write every output of ``analysis`` into ``out_dir``, all or nothing.

@@ -19,9 +19,11 @@ from pathlib import Path
 
 from rrp_pin.errors import RenderError
 from rrp_pin.outputs.devtools import Devtools
+from rrp_pin.outputs.viewer_tab import Browser, commands_of, open_tab
 
 __all__ = [
     "CHROMIUM_ENV",
+    "Browser",
     "StillJob",
     "find_chromium",
     "launch_browser",
@@ -50,7 +52,7 @@ _FLAGS = (
 _READY = "rrp-pin still ready"
 # Waits for meshcat to have loaded the animation, stops it at the wanted time, hides the
 # control panel and says so on the console; the screenshot follows two frames later.
-_STILL_SCRIPT = """<script>
+_STILL_JS = """
 (function still(tries) {{
   var animator = viewer.animator;
   if (animator.duration > 0 || tries <= 0) {{
@@ -62,7 +64,6 @@ _STILL_SCRIPT = """<script>
   }}
   setTimeout(function () {{ still(tries - 1); }}, 20);
 }})(100);
-</script>
 """
 _TWO_FRAMES = "new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))"
 
@@ -80,8 +81,19 @@ def find_chromium() -> Path | None:
     return None
 
 
-def launch_browser(chromium: Path | None = None) -> Devtools:
+def launch_browser(
+    chromium: Path | None = None, *, size_px: tuple[int, int] = (1000, 750), warm: bool = True
+) -> Browser:
     """Start headless Chromium in the background, for :func:`start_still`.
+
+    Parameters
+    ----------
+    chromium
+        The executable; :func:`find_chromium` when omitted.
+    size_px
+        The size of the stills to come [px].
+    warm
+        Open a tab with meshcat's viewer loaded, for the first still of that size.
 
     Raises
     ------
@@ -91,7 +103,7 @@ def launch_browser(chromium: Path | None = None) -> Devtools:
     chromium = chromium or find_chromium()
     if chromium is None:
         raise RenderError(f"no Chromium found; install Debian's chromium or set {CHROMIUM_ENV}")
-    return Devtools(chromium, _FLAGS)
+    return Browser(Devtools(chromium, _FLAGS), size_px, warm=warm)
 
 
 class StillJob:
@@ -103,8 +115,9 @@ class StillJob:
 
     def __init__(
         self,
-        browser: Devtools,
+        browser: Browser,
         page: str,
+        time_s: float,
         png_path: Path,
         size_px: tuple[int, int],
         *,
@@ -114,43 +127,42 @@ class StillJob:
         self._owns_browser = owns_browser
         self._png_path = Path(png_path)
         self._work = tempfile.TemporaryDirectory(prefix="rrp-pin-still-")
+        self._still_js = _STILL_JS.format(time_s=float(time_s), ready=_READY)
+        self._commands = commands_of(page)
         self._page = Path(self._work.name) / "still.html"
-        self._page.write_text(page, encoding="utf-8")
+        still = "<script>" + self._still_js + "</script>"
+        self._page.write_text(page.replace("</body>", still + "</body>", 1), encoding="utf-8")
         self._size_px = size_px
         self._picture: bytes | None = None
         self._error: RenderError | None = None
-        self._done = False
         self._thread: threading.Thread | None = threading.Thread(
             target=self._render, name="rrp-pin-still", daemon=True
         )
         self._thread.start()
 
     def _render(self) -> None:
-        browser = self._browser
+        devtools = self._browser.devtools
         try:
-            target = browser.call("Target.createTarget", {"url": "about:blank"})["targetId"]
-            session = browser.call("Target.attachToTarget", {"targetId": target, "flatten": True})[
-                "sessionId"
-            ]
-            width, height = self._size_px
-            metrics = {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False}
-            browser.call("Target.activateTarget", {"targetId": target})
-            browser.call("Emulation.setDeviceMetricsOverride", metrics, session)
-            browser.call("Runtime.enable", None, session)
-            browser.call("Page.navigate", {"url": self._page.as_uri()}, session)
-            browser.wait_event(
+            tab = self._browser.take_tab(self._size_px) if self._commands is not None else None
+            if tab is None:
+                tab = open_tab(devtools, self._page.as_uri(), self._size_px, load=False)
+            else:  # the viewer is loaded: draw the scene into it
+                script = self._commands + self._still_js
+                devtools.call("Runtime.evaluate", {"expression": script}, tab[1])
+            target, session = tab
+            devtools.wait_event(
                 lambda e: (
                     e.get("sessionId") == session
                     and e.get("method") == "Runtime.consoleAPICalled"
                     and e["params"]["args"][:1] == [{"type": "string", "value": _READY}]
                 )
             )
-            browser.call(
+            devtools.call(
                 "Runtime.evaluate", {"expression": _TWO_FRAMES, "awaitPromise": True}, session
             )
-            shot = browser.call("Page.captureScreenshot", {"format": "png"}, session)
+            shot = devtools.call("Page.captureScreenshot", {"format": "png"}, session)
             self._picture = base64.b64decode(shot["data"])
-            browser.call("Target.closeTarget", {"targetId": target})
+            devtools.call("Target.closeTarget", {"targetId": target})
         except RenderError as error:
             self._error = error
 
@@ -199,7 +211,7 @@ def start_still(
     *,
     time_s: float = 0.0,
     size_px: tuple[int, int] = (1000, 750),
-    browser: Devtools | None = None,
+    browser: Browser | None = None,
     chromium: Path | None = None,
 ) -> StillJob:
     """Start rendering the meshcat page ``html_path`` at animation time ``time_s``.
@@ -233,10 +245,8 @@ def start_still(
     page = Path(html_path).read_text(encoding="utf-8")
     if "</body>" not in page:
         raise RenderError(f"{html_path} is not an HTML page with a body")
-    script = _STILL_SCRIPT.format(time_s=float(time_s), ready=_READY)
-    page = page.replace("</body>", script + "</body>", 1)
-    browser = browser or launch_browser(chromium)
-    return StillJob(browser, page, png_path, size_px, owns_browser=owns)
+    browser = browser or launch_browser(chromium, size_px=size_px, warm=False)
+    return StillJob(browser, page, time_s, png_path, size_px, owns_browser=owns)
 
 
 def render_still(

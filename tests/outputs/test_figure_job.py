@@ -8,13 +8,12 @@ from rrp_pin.outputs.figure_job import FigureJob, start_figures
 from rrp_pin.outputs.plots import PLOT_FILES
 
 
-@pytest.mark.parametrize("fork", [True, False])
-def test_a_fresh_analysis_is_drawn_the_same_in_a_child_and_here(tmp_path, seed_arm, fork):
+def test_a_fresh_analysis_is_drawn_the_same_in_a_child_and_here(tmp_path, seed_arm):
     fresh = rrp_pin.analyze(rrp_pin.Case(), seed_arm)  # nothing computed on first use yet
     forked, here = tmp_path / "forked", tmp_path / "here"
     forked.mkdir()
     here.mkdir()
-    job = FigureJob(fresh, forked, fork=fork)
+    job = FigureJob(fresh, forked, fork=True)
     job.wait(timeout_s=120)
     FigureJob(rrp_pin.analyze(rrp_pin.Case(), seed_arm), here, fork=False).wait()
     for name in PLOT_FILES.values():

@@ -39,28 +39,36 @@ def test_a_warm_cache_answers_without_sympy(folder, seed_arm):
     assert result.stdout.split() == ["4.0", "False"]
 
 
-def test_the_key_changes_with_the_moment_and_the_model(folder, seed_arm, monkeypatch, tmp_path):
-    rrp_equations_text(seed_arm)
-    rrp_equations_text(seed_arm, moment=True)
-    assert len(list(folder.glob("rrp-equations-*.json"))) == 2
+def test_the_key_changes_with_the_moment_and_the_model(monkeypatch, tmp_path):
+    plain, with_moment = cache._key(False), cache._key(True)
+    assert plain != with_moment
     other = tmp_path / "other.xacro"
     other.write_bytes(cache.xacro_file().read_bytes() + b"<!-- changed -->")
     monkeypatch.setattr(cache, "xacro_file", lambda: other)
-    assert cache._key(False) != cache._key(True)
-    keys = {p.name for p in folder.glob("*.json")}
-    assert f"rrp-equations-{cache._key(False)}.json" not in keys
+    assert cache._key(False) not in (plain, with_moment)
 
 
 def test_a_broken_or_unwritable_cache_is_ignored(folder, seed_arm, tmp_path, monkeypatch):
     expected = rrp_equations_text(seed_arm)
+    derivations = []
+
+    class Derived:  # stands for a fresh derivation: only the cache's handling is tested
+        def check(self) -> None:
+            derivations.append(1)
+
+    module = sys.modules["rrp_pin.symbolic.equations"]  # the package exports its function
+    monkeypatch.setattr(module, "equations", lambda *_a, **_k: Derived())
+    monkeypatch.setattr(cache, "text_of", lambda _eqs: expected)
     (stored,) = folder.glob("*.json")
     stored.write_text("{broken")
     assert rrp_equations_text(seed_arm) == expected
-    assert stored.read_text().startswith("{")
+    assert derivations == [1]
+    assert stored.read_text() == expected.to_json()
     blocker = tmp_path / "a-file"
     blocker.write_text("")
     monkeypatch.setenv(CACHE_ENV, str(blocker / "cache"))
     assert rrp_equations_text(seed_arm) == expected
+    assert derivations == [1, 1]
 
 
 def test_the_folder_follows_the_environment(monkeypatch, tmp_path):

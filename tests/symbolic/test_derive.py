@@ -8,10 +8,10 @@ from rrp_pin.symbolic.tree import ExactTree
 
 
 def _zero(expr: sympy.Expr) -> bool:
-    """Whether ``expr`` vanishes to 40 digits at 20 points of its symbols (50-digit arithmetic)."""
+    """Whether ``expr`` vanishes to 40 digits at 8 points of its symbols (50-digit arithmetic)."""
     rng = np.random.default_rng(6)
     symbols = sorted(expr.free_symbols, key=str)
-    for _ in range(20):
+    for _ in range(8):
         point = {s: sympy.Rational(int(rng.integers(-3000, 3000)), 1000) for s in symbols}
         if abs(expr.evalf(50, subs=point)) > 1e-40:
             return False

@@ -1,0 +1,110 @@
+"""A Chromium tab that has meshcat's viewer loaded before there is a scene to show.
+
+Most of a still's time goes to the page, not the scene: parsing meshcat's 700 kB of
+JavaScript and starting WebGL in software. A :class:`Browser` from
+:func:`rrp_pin.outputs.browser.launch_browser` therefore opens a tab on meshcat's empty
+snapshot (its own HTML, from :class:`~rrp_pin.outputs.meshcat_window.RecordingWindow`) as
+soon as Chromium is up, while the analysis runs; the still then sends the scene's drawing
+commands into that tab instead of loading the whole page.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import threading
+from pathlib import Path
+
+from rrp_pin.errors import RenderError
+from rrp_pin.outputs.devtools import Devtools
+
+__all__ = ["Browser", "Tab", "commands_of", "open_tab"]
+
+Tab = tuple[str, str]
+"""A tab's DevTools target id and session id."""
+
+_VIEWER = 'var viewer = new MeshCat.Viewer(document.getElementById("meshcat-pane"));'
+
+
+def commands_of(page: str) -> str | None:
+    """The drawing commands of a meshcat snapshot (the JavaScript after the viewer is made).
+
+    None if the page is not laid out as meshcat writes its snapshots.
+    """
+    start = page.find(_VIEWER)
+    if start < 0:
+        return None
+    end = page.find("</script>", start)
+    return page[start + len(_VIEWER) : end] if end > 0 else None
+
+
+def open_tab(devtools: Devtools, url: str, size_px: tuple[int, int], *, load: bool) -> Tab:
+    """Open a foreground tab of ``size_px`` on ``url``, waiting for its load if ``load``.
+
+    Raises
+    ------
+    RenderError
+        If Chromium fails.
+    """
+    target = devtools.call("Target.createTarget", {"url": "about:blank"})["targetId"]
+    session = devtools.call("Target.attachToTarget", {"targetId": target, "flatten": True})[
+        "sessionId"
+    ]
+    devtools.call("Target.activateTarget", {"targetId": target})
+    width, height = size_px
+    metrics = {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False}
+    devtools.call("Emulation.setDeviceMetricsOverride", metrics, session)
+    devtools.call("Runtime.enable", None, session)
+    devtools.call("Page.enable", None, session)
+    devtools.call("Page.navigate", {"url": url}, session)
+    if load:
+        devtools.wait_event(
+            lambda e: e.get("sessionId") == session and e.get("method") == "Page.loadEventFired"
+        )
+    return target, session
+
+
+class Browser:
+    """A headless Chromium, and a tab with meshcat's viewer loaded for the next still.
+
+    Parameters
+    ----------
+    devtools
+        The running Chromium.
+    size_px
+        The size of the tab [px], that of the still.
+    warm
+        Whether to open the viewer tab (in the background, now).
+    """
+
+    def __init__(self, devtools: Devtools, size_px: tuple[int, int], *, warm: bool) -> None:
+        self.devtools = devtools
+        self.chromium = devtools.chromium
+        self.size_px = size_px
+        self._work = tempfile.TemporaryDirectory(prefix="rrp-pin-viewer-")
+        self._tab: Tab | None = None
+        self._thread = threading.Thread(target=self._open, name="rrp-pin-viewer", daemon=True)
+        if warm:
+            self._thread.start()
+
+    def _open(self) -> None:
+        from rrp_pin.outputs.meshcat_window import RecordingWindow
+
+        try:
+            page = Path(self._work.name) / "viewer.html"
+            page.write_text(RecordingWindow().get_scene(), encoding="utf-8")
+            self._tab = open_tab(self.devtools, page.as_uri(), self.size_px, load=True)
+        except (RenderError, OSError, RuntimeError):
+            self._tab = None
+
+    def take_tab(self, size_px: tuple[int, int], timeout_s: float = 60.0) -> Tab | None:
+        """The loaded viewer tab, once, if it is of ``size_px`` and ready within the time."""
+        if not self._thread.is_alive() and self._tab is None:
+            return None
+        self._thread.join(timeout_s)
+        tab, self._tab = self._tab, None
+        return tab if size_px == self.size_px else None
+
+    def close(self) -> None:
+        """Stop Chromium and remove the viewer page."""
+        self.devtools.close()
+        self._work.cleanup()

@@ -1,0 +1,44 @@
+"""A still drawn into a tab that loaded meshcat's viewer beforehand is the page's still."""
+
+import rrp_pin
+from rrp_pin.outputs.browser import launch_browser, start_still
+from rrp_pin.outputs.meshcat_window import RecordingWindow
+from rrp_pin.outputs.scene import scene_html
+from rrp_pin.outputs.viewer_tab import commands_of
+
+SIZE = (640, 480)
+
+
+def test_the_commands_are_what_follows_the_viewer_in_meshcats_snapshot():
+    empty = RecordingWindow().get_scene()
+    assert commands_of(empty).strip() == ""
+    assert commands_of("<html><body><script>var viewer;</script></body></html>") is None
+
+
+def test_the_warm_tab_gives_the_same_picture_as_loading_the_page(tmp_path, chromium):
+    analysis = rrp_pin.analyze()
+    page = tmp_path / "scene.html"
+    page.write_text(scene_html(analysis), encoding="utf-8")
+    browsers = {warm: launch_browser(chromium, size_px=SIZE, warm=warm) for warm in (True, False)}
+    try:  # both at once
+        jobs = {
+            warm: start_still(page, tmp_path / f"{warm}.png", size_px=SIZE, browser=browser)
+            for warm, browser in browsers.items()
+        }
+        for job in jobs.values():
+            job.wait()
+        assert browsers[True].take_tab(SIZE) is None  # the warm tab is used once
+    finally:
+        for browser in browsers.values():
+            browser.close()
+    pictures = {warm: (tmp_path / f"{warm}.png").read_bytes() for warm in browsers}
+    assert pictures[True] == pictures[False]
+    assert len(pictures[True]) > 10_000
+
+
+def test_a_warm_tab_of_another_size_is_not_used(chromium):
+    browser = launch_browser(chromium, size_px=SIZE, warm=True)
+    try:
+        assert browser.take_tab((800, 600)) is None
+    finally:
+        browser.close()
