@@ -44,7 +44,7 @@ def stills(tmp_path_factory, chromium) -> tuple[str, dict[str, Image.Image]]:
     folder = tmp_path_factory.mktemp("browser")
     page = folder / "scene.html"
     page.write_text(scene_html(analysis, arm), encoding="utf-8")
-    shots = (("first", 0.0), ("again", 0.0), ("last", analysis.t_s[-1]))
+    shots = (("first", 0.0), ("last", analysis.t_s[-1]))
     browsers = [launch_browser(chromium) for _ in shots]  # one each: a hidden tab draws nothing
     try:
         started = [
@@ -70,12 +70,12 @@ def test_the_arm_is_in_the_picture_in_its_colours(stills):
             assert _pixels_of_hue(image, rgb) > 1000, link
 
 
-def test_first_and_last_animation_frames_differ_and_a_frame_repeats(stills):
+def test_first_and_last_animation_frames_differ(stills):
+    """The move is animated; that a frame repeats exactly: tests/outputs/test_viewer_tab.py."""
     _, images = stills
-    first, again, last = (np.asarray(images[k], dtype=int) for k in ("first", "again", "last"))
+    first, last = (np.asarray(images[k], dtype=int) for k in ("first", "last"))
     changed = np.abs(first - last).sum(axis=-1) > 30
     assert changed.mean() > 0.01
-    assert (np.abs(first - again).sum(axis=-1) > 30).mean() < 0.001
 
 
 def test_a_page_without_the_arm_has_none_of_its_colours(tmp_path, chromium):

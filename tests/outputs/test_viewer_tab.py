@@ -4,7 +4,7 @@ import rrp_pin
 from rrp_pin.outputs.browser import launch_browser, start_still
 from rrp_pin.outputs.meshcat_window import RecordingWindow
 from rrp_pin.outputs.scene import scene_html
-from rrp_pin.outputs.viewer_tab import commands_of
+from rrp_pin.outputs.viewer_tab import Browser, commands_of
 
 SIZE = (640, 480)
 
@@ -36,9 +36,31 @@ def test_the_warm_tab_gives_the_same_picture_as_loading_the_page(tmp_path, chrom
     assert len(pictures[True]) > 10_000
 
 
-def test_a_warm_tab_of_another_size_is_not_used(chromium):
-    browser = launch_browser(chromium, size_px=SIZE, warm=True)
-    try:
-        assert browser.take_tab((800, 600)) is None
-    finally:
+class _FakeDevtools:
+    """Answers every command at once, as a Chromium would, without one."""
+
+    chromium = "fake"
+
+    def call(self, method: str, *_args: object, **_kwargs: object) -> dict:
+        return {
+            "Target.createTarget": {"targetId": "t"},
+            "Target.attachToTarget": {"sessionId": "s"},
+        }.get(method, {})
+
+    def wait_event(self, *_args: object, **_kwargs: object) -> dict:
+        return {}
+
+    def close(self) -> None:
+        pass
+
+
+def test_the_warm_tab_is_taken_once_and_only_for_its_size():
+    same = Browser(_FakeDevtools(), SIZE, warm=True)
+    assert same.take_tab(SIZE) == ("t", "s")
+    assert same.take_tab(SIZE) is None
+    other = Browser(_FakeDevtools(), SIZE, warm=True)
+    assert other.take_tab((800, 600)) is None
+    cold = Browser(_FakeDevtools(), SIZE, warm=False)
+    assert cold.take_tab(SIZE) is None
+    for browser in (same, other, cold):
         browser.close()
