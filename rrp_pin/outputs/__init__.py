@@ -9,10 +9,27 @@ Modules: :mod:`~rrp_pin.outputs.plots`, :mod:`~rrp_pin.outputs.envelope_map`,
 :class:`rrp_pin.Analysis`; nothing here computes physics.
 """
 
-from rrp_pin.outputs.artifacts import Written, write_artifacts
-from rrp_pin.outputs.plots import make_figures
-from rrp_pin.outputs.report import report_markdown
-from rrp_pin.outputs.scene import Scene, make_scene, scene_html
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from rrp_pin.outputs.artifacts import Written, write_artifacts
+    from rrp_pin.outputs.plots import make_figures
+    from rrp_pin.outputs.report import report_markdown
+    from rrp_pin.outputs.scene import Scene, make_scene, scene_html
+
+_EXPORTS = {
+    "Scene": "rrp_pin.outputs.scene",
+    "Written": "rrp_pin.outputs.artifacts",
+    "make_figures": "rrp_pin.outputs.plots",
+    "make_scene": "rrp_pin.outputs.scene",
+    "report_markdown": "rrp_pin.outputs.report",
+    "scene_html": "rrp_pin.outputs.scene",
+    "write_artifacts": "rrp_pin.outputs.artifacts",
+}
+"""Where each exported name lives; imported on first use, so that a module of this
+package (the browser, started first by the command) can be imported alone."""
 
 __all__ = [
     "Scene",
@@ -23,3 +40,14 @@ __all__ = [
     "scene_html",
     "write_artifacts",
 ]
+
+
+def __getattr__(name: str) -> object:
+    """Import an exported name's module when the name is first used."""
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'rrp_pin.outputs' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(_EXPORTS[name]), name)
+    globals()[name] = value
+    return value

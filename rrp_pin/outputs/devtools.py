@@ -148,24 +148,20 @@ class Devtools:
     def failure(self) -> RenderError:
         """The error for a Chromium that went away: its exit status and last message."""
         code = self._process.wait() if self._process is not None else None
-        last = "stopped"
-        if not self._errors.closed:
+        try:
             self._errors.seek(0)
             last = (self._errors.read().strip().splitlines() or ["no message"])[-1]
+        except (ValueError, OSError):  # closed meanwhile: the browser was stopped on purpose
+            last = "stopped"
         return RenderError(f"{self.chromium} exited {code} without a picture: {last}")
 
     def close(self) -> None:
-        """Stop Chromium (asked first, then killed with its whole group) and remove its profile."""
+        """Stop Chromium (its whole process group, at once) and remove its profile."""
         if self._process is not None:
             if self._process.poll() is None:
-                with contextlib.suppress(RenderError):
-                    self.call("Browser.close", timeout_s=5.0)
-                try:
-                    self._process.wait(timeout=5.0)
-                except subprocess.TimeoutExpired:
-                    with contextlib.suppress(ProcessLookupError):
-                        os.killpg(self._process.pid, signal.SIGKILL)
-                    self._process.wait()
+                with contextlib.suppress(ProcessLookupError):
+                    os.killpg(self._process.pid, signal.SIGKILL)
+            self._process.wait()
             self._process = None
         for stream in ("_out", "_in"):
             if hasattr(self, stream):

@@ -107,4 +107,6 @@ class Browser:
     def close(self) -> None:
         """Stop Chromium and remove the viewer page."""
         self.devtools.close()
+        if self._thread.is_alive():
+            self._thread.join(5.0)
         self._work.cleanup()
