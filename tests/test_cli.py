@@ -389,7 +389,7 @@ def test_internal_errors_exit_1_with_one_line_and_debug_shows_the_traceback(
 
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(Analysis, "check", failing_check)
-    assert cli.main([]) == 1
+    assert cli.main(["--no-still"]) == 1
     assert not (tmp_path / "out").exists()
     assert capsys.readouterr().err == (
         "internal error: result check failed: tip points against the path off by 1 "
@@ -402,14 +402,14 @@ def test_internal_errors_exit_1_with_one_line_and_debug_shows_the_traceback(
     # Fails after reactions.csv and the plots are staged: still nothing may be written.
     monkeypatch.setattr("rrp_pin.outputs.scene.render_scene", broken_scene)
     monkeypatch.setattr(Analysis, "check", lambda self, **_: None)
-    assert cli.main([]) == 1
+    assert cli.main(["--no-still"]) == 1
     assert not (tmp_path / "out").exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == []
     assert capsys.readouterr().err == (
         "internal error: OSError: disk full (run again with --debug for the traceback)\n"
     )
     with pytest.raises(OSError, match="disk full"):
-        cli.main(["--debug"])
+        cli.main(["--debug", "--no-still"])
 
 
 def test_a_path_near_the_theta1_axis_warns_in_one_line_and_runs(tmp_path):
