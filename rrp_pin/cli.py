@@ -107,22 +107,22 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
 
         print("\n".join(catalog_lines()))
         return 0
+    from rrp_pin.case import seed_case
+    from rrp_pin.config import load_config
+    from rrp_pin.design.envelope import not_for_robots
+    from rrp_pin.model.params import ArmParams
+
+    out: Path = args.out
+    if out.exists() and not out.is_dir():
+        raise InvalidValueError("--out", str(out), "a folder (this is a file)")
+    case = load_config(args.config) if args.config is not None else seed_case()
+    if args.envelope and not isinstance(case.arm, ArmParams):
+        raise not_for_robots(case.arm.name)
     with contextlib.ExitStack() as stack:
         browser = None
-        if not args.no_still:  # Chromium starts now and comes up while the rest is read
+        if not args.no_still:  # Chromium comes up while the model and analysis are made
             with contextlib.suppress(RenderError):  # write_artifacts says why, in one note
                 browser = stack.enter_context(contextlib.closing(launch_browser()))
-        from rrp_pin.case import seed_case
-        from rrp_pin.config import load_config
-        from rrp_pin.design.envelope import not_for_robots
-        from rrp_pin.model.params import ArmParams
-
-        out: Path = args.out
-        if out.exists() and not out.is_dir():
-            raise InvalidValueError("--out", str(out), "a folder (this is a file)")
-        case = load_config(args.config) if args.config is not None else seed_case()
-        if args.envelope and not isinstance(case.arm, ArmParams):
-            raise not_for_robots(case.arm.name)
         return _analyse_and_write(args, case, browser, clock)
 
 

@@ -82,17 +82,19 @@ class Browser:
         self.size_px = size_px
         self._work = tempfile.TemporaryDirectory(prefix="rrp-pin-viewer-")
         self._tab: Tab | None = None
+        self._page = Path(self._work.name) / "viewer.html"
         self._thread = threading.Thread(target=self._open, name="rrp-pin-viewer", daemon=True)
         if warm:
+            # The page is made here: importing meshcat in the thread while the main thread
+            # imports it too deadlocks Python's module locks.
+            from rrp_pin.outputs.meshcat_window import RecordingWindow
+
+            self._page.write_text(RecordingWindow().get_scene(), encoding="utf-8")
             self._thread.start()
 
-    def _open(self) -> None:
-        from rrp_pin.outputs.meshcat_window import RecordingWindow
-
+    def _open(self) -> None:  # no imports here (see above)
         try:
-            page = Path(self._work.name) / "viewer.html"
-            page.write_text(RecordingWindow().get_scene(), encoding="utf-8")
-            self._tab = open_tab(self.devtools, page.as_uri(), self.size_px, load=True)
+            self._tab = open_tab(self.devtools, self._page.as_uri(), self.size_px, load=True)
         except (RenderError, OSError, RuntimeError):
             self._tab = None
 
