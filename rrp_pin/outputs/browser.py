@@ -19,7 +19,7 @@ from pathlib import Path
 
 from rrp_pin.errors import RenderError
 from rrp_pin.outputs.devtools import Devtools
-from rrp_pin.outputs.viewer_tab import Browser, commands_of, open_tab
+from rrp_pin.outputs.viewer_tab import Browser, commands_of, open_tab, synchronous_page
 
 __all__ = [
     "CHROMIUM_ENV",
@@ -131,7 +131,8 @@ class StillJob:
         self._commands = commands_of(page)
         self._page = Path(self._work.name) / "still.html"
         still = "<script>" + self._still_js + "</script>"
-        self._page.write_text(page.replace("</body>", still + "</body>", 1), encoding="utf-8")
+        page = synchronous_page(page).replace("</body>", still + "</body>", 1)
+        self._page.write_text(page, encoding="utf-8")
         self._size_px = size_px
         self._picture: bytes | None = None
         self._error: RenderError | None = None

@@ -10,6 +10,7 @@ commands into that tab instead of loading the whole page.
 
 from __future__ import annotations
 
+import re
 import tempfile
 import threading
 from pathlib import Path
@@ -17,7 +18,7 @@ from pathlib import Path
 from rrp_pin.errors import RenderError
 from rrp_pin.outputs.devtools import Devtools
 
-__all__ = ["Browser", "Tab", "commands_of", "open_tab"]
+__all__ = ["Browser", "Tab", "commands_of", "open_tab", "synchronous_page"]
 
 Tab = tuple[str, str]
 """A tab's DevTools target id and session id."""
@@ -26,15 +27,32 @@ _VIEWER = 'var viewer = new MeshCat.Viewer(document.getElementById("meshcat-pane
 
 
 def commands_of(page: str) -> str | None:
-    """The drawing commands of a meshcat snapshot (the JavaScript after the viewer is made).
+    """The drawing commands of a meshcat snapshot, as JavaScript that runs them in order.
 
-    None if the page is not laid out as meshcat writes its snapshots.
+    meshcat's snapshot decodes each command with ``fetch`` of a data URL, so the commands
+    land one by one, later, in any order, and a still may be taken before the last. Here
+    each is decoded and handed to the viewer at once, in the page's order. None if the
+    page is not laid out as meshcat writes its snapshots.
     """
     start = page.find(_VIEWER)
-    if start < 0:
+    end = page.find("</script>", start) if start >= 0 else -1
+    if end < 0:
         return None
+    blobs = re.findall(r"data:application/octet-binary;base64,([A-Za-z0-9+/=]+)", page[start:end])
+    return "".join(
+        f'viewer.handle_command_bytearray(Uint8Array.from(atob("{blob}"), c => c.charCodeAt(0)));\n'
+        for blob in blobs
+    )
+
+
+def synchronous_page(page: str) -> str:
+    """``page`` with its drawing commands run in order as the page loads (see above)."""
+    commands = commands_of(page)
+    if commands is None:
+        return page
+    start = page.find(_VIEWER) + len(_VIEWER)
     end = page.find("</script>", start)
-    return page[start + len(_VIEWER) : end] if end > 0 else None
+    return page[:start] + "\n" + commands + page[end:]
 
 
 def open_tab(devtools: Devtools, url: str, size_px: tuple[int, int], *, load: bool) -> Tab:

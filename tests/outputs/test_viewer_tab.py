@@ -1,18 +1,28 @@
 """A still drawn into a tab that loaded meshcat's viewer beforehand is the page's still."""
 
+import re
+
 import rrp_pin
 from rrp_pin.outputs.browser import launch_browser, start_still
 from rrp_pin.outputs.meshcat_window import RecordingWindow
 from rrp_pin.outputs.scene import scene_html
-from rrp_pin.outputs.viewer_tab import Browser, commands_of
+from rrp_pin.outputs.viewer_tab import Browser, commands_of, synchronous_page
 
 SIZE = (640, 480)
 
 
-def test_the_commands_are_what_follows_the_viewer_in_meshcats_snapshot():
+def test_the_commands_are_the_snapshots_own_in_order_and_run_at_once(task_analysis):
     empty = RecordingWindow().get_scene()
-    assert commands_of(empty).strip() == ""
+    assert commands_of(empty) == ""
     assert commands_of("<html><body><script>var viewer;</script></body></html>") is None
+    page = scene_html(task_analysis)
+    blobs = re.findall(r"octet-binary;base64,([A-Za-z0-9+/=]+)", page)
+    commands = commands_of(page)
+    assert re.findall(r'atob\("([A-Za-z0-9+/=]+)"\)', commands) == blobs
+    assert page.count('fetch("data:application/octet-binary') == len(blobs) > 50
+    assert 'fetch("data:application/octet-binary' not in synchronous_page(page)
+    calls = "viewer.handle_command_bytearray("
+    assert synchronous_page(page).count(calls) == page.count(calls)  # one for one
 
 
 def test_the_warm_tab_gives_the_same_picture_as_loading_the_page(tmp_path, chromium):
