@@ -97,9 +97,20 @@ OUTPUTS = list(OUTPUT_FILES)
 
 
 def test_seed_run_writes_the_contract_outputs_and_summary(tmp_path, chromium):
-    result = run_process(cwd=tmp_path)
+    result = run_process("--timings", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
-    assert result.stderr == ""
+    (timings,) = result.stderr.splitlines()  # nothing else on stderr
+    stages = re.findall(r"(\w+) [\d.]+ s", timings)
+    assert stages == [
+        "imports",
+        "model",
+        "analysis",
+        "plots",
+        "snapshot",
+        "equations",
+        "writing",
+        "total",
+    ]
     out = tmp_path / "out"
     assert sorted(p.name for p in out.iterdir()) == sorted(OUTPUTS)
     lines = result.stdout.splitlines()
@@ -124,9 +135,8 @@ def test_without_chromium_the_run_says_so_in_one_line_and_goes_on(tmp_path, monk
     assert "No still of the scene: cannot render" in (tmp_path / "out" / "report.md").read_text()
 
 
-def test_seed_csv_matches_independent_references(tmp_path):
-    assert run("--no-still", cwd=tmp_path).returncode == 0
-    table = read_csv(tmp_path / "out" / "reactions.csv")
+def test_seed_csv_matches_independent_references(seed_out):
+    table = read_csv(seed_out / "reactions.csv")
     from rrp_pin.case import SEED_MOVE_M
 
     p, q, gravity, force = _independent_reference(
@@ -569,23 +579,6 @@ def test_equations_flag_writes_the_page_for_a_robot_and_says_what_it_snapped(tmp
     assert "The same on its own page: [equations.md](equations.md)." in report
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert "equations.md" in summary["files"]
-
-
-def test_timings_name_every_stage(tmp_path):
-    result = run("--timings", "--no-still", cwd=tmp_path)
-    assert result.returncode == 0, result.stderr
-    (line,) = result.stderr.splitlines()
-    stages = re.findall(r"(\w+) [\d.]+ s", line)
-    assert stages == [
-        "imports",
-        "model",
-        "analysis",
-        "plots",
-        "snapshot",
-        "equations",
-        "writing",
-        "total",
-    ]
 
 
 def test_bench_script_prints_its_ratios(tmp_path):
