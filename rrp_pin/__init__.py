@@ -23,6 +23,8 @@ name's module is imported when the name is first used.
 
 from typing import TYPE_CHECKING
 
+from rrp_pin._lazy import lazy_exports
+
 if TYPE_CHECKING:
     from rrp_pin.analysis import analyze
     from rrp_pin.case import Case, seed_case
@@ -156,15 +158,7 @@ __all__ = [
 __version__ = "0.1.0"
 
 
-def __getattr__(name: str) -> object:
-    """Import an exported name's module when the name is first used (keeps imports light)."""
-    if name not in _EXPORTS:
-        raise AttributeError(f"module 'rrp_pin' has no attribute {name!r}")
-    import importlib
-
-    value = getattr(importlib.import_module(_EXPORTS[name]), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_exports(__name__, _EXPORTS, globals())
 
 
 def __dir__() -> list[str]:

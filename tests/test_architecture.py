@@ -13,7 +13,13 @@ import rrp_pin
 PACKAGE = Path(rrp_pin.__file__).parent
 
 # Stages from the first to the last; a module may import from its own stage and earlier ones.
-FOUNDATION = ("rrp_pin.errors", "rrp_pin._validate", "rrp_pin._markdown", "rrp_pin.stopwatch")
+FOUNDATION = (
+    "rrp_pin.errors",
+    "rrp_pin._validate",
+    "rrp_pin._markdown",
+    "rrp_pin._lazy",
+    "rrp_pin.stopwatch",
+)
 ANALYSIS = (
     "rrp_pin.schema",
     "rrp_pin._sample_motion",

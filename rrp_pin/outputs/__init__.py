@@ -13,6 +13,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from rrp_pin._lazy import lazy_exports
+
 if TYPE_CHECKING:
     from rrp_pin.outputs.artifacts import Written, write_artifacts
     from rrp_pin.outputs.plots import make_figures
@@ -42,12 +44,4 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str) -> object:
-    """Import an exported name's module when the name is first used."""
-    if name not in _EXPORTS:
-        raise AttributeError(f"module 'rrp_pin.outputs' has no attribute {name!r}")
-    import importlib
-
-    value = getattr(importlib.import_module(_EXPORTS[name]), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_exports(__name__, _EXPORTS, globals())
