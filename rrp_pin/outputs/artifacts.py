@@ -27,7 +27,7 @@ from rrp_pin.outputs.summary import SUMMARY_JSON, summary_json
 from rrp_pin.outputs.viewer_tab import Browser
 from rrp_pin.result import Analysis
 from rrp_pin.stopwatch import Stopwatch
-from rrp_pin.symbolic.text import EquationsText, text_of
+from rrp_pin.symbolic.text import EquationsText
 
 __all__ = ["SCENE_PNG", "Written", "write_artifacts"]
 
@@ -72,16 +72,12 @@ def _equations(analysis: Analysis, arm: Arm | Robot) -> EquationsText:
     The RRP arm's come from the cache of :mod:`rrp_pin.symbolic.cache`; a robot's are
     derived and checked.
     """
-    from rrp_pin.symbolic.cache import rrp_equations_text
+    from rrp_pin.symbolic.cache import derived_text, rrp_equations_text
 
     with_moment = any(c != 0.0 for c in analysis.case.moment_world)
     if isinstance(arm, Arm):
         return rrp_equations_text(arm, moment=with_moment)
-    from rrp_pin.symbolic import equations
-
-    eqs = equations(arm, moment=with_moment)
-    eqs.check()
-    return text_of(eqs)
+    return derived_text(arm, moment=with_moment)
 
 
 def write_artifacts(

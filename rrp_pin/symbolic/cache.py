@@ -19,11 +19,12 @@ from importlib import metadata
 from pathlib import Path
 
 from rrp_pin.model.arm import Arm
+from rrp_pin.model.robot import Robot
 from rrp_pin.model.xacro import xacro_file
-from rrp_pin.symbolic.sources import RRP_PARAMETERS, gravity_magnitude
+from rrp_pin.symbolic.sources import rrp_values
 from rrp_pin.symbolic.text import EquationsText, text_of
 
-__all__ = ["CACHE_ENV", "cache_folder", "rrp_equations_text"]
+__all__ = ["CACHE_ENV", "cache_folder", "derived_text", "rrp_equations_text"]
 
 CACHE_ENV = "RRP_PIN_CACHE"
 """Environment variable naming the cache folder."""
@@ -65,16 +66,25 @@ def rrp_equations_text(arm: Arm, *, moment: bool = False) -> EquationsText:
     except (OSError, ValueError):
         cached = None
     if cached is not None:
-        values = {name: float(getattr(arm.params, name)) for name in RRP_PARAMETERS}
-        values["g"] = gravity_magnitude(arm)
-        return cached.with_values(values)
+        return cached.with_values(rrp_values(arm))
+    text = derived_text(arm, moment=moment)
+    _store(path, text.to_json())
+    return text
+
+
+def derived_text(arm: Arm | Robot, *, moment: bool = False) -> EquationsText:
+    """The text of ``arm``'s equations, derived now (:func:`rrp_pin.equations`) and checked.
+
+    Raises
+    ------
+    ResultCheckError
+        If a printed line is not the derived expression.
+    """
     from rrp_pin.symbolic.equations import equations
 
     eqs = equations(arm, moment=moment)
     eqs.check()
-    text = text_of(eqs)
-    _store(path, text.to_json())
-    return text
+    return text_of(eqs)
 
 
 def _store(path: Path, text: str) -> None:

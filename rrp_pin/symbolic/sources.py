@@ -23,7 +23,7 @@ from rrp_pin.symbolic.tree import ExactTree
 if TYPE_CHECKING:
     import sympy
 
-__all__ = ["RRP_PARAMETERS", "Source", "gravity_magnitude", "source_of"]
+__all__ = ["RRP_PARAMETERS", "Source", "gravity_magnitude", "rrp_values", "source_of"]
 
 RRP_PARAMETERS = ("d1", "s3_max", "a2", "m1", "m2", "m3")
 """The RRP arm's parameters that stay symbols in its equations."""
@@ -100,14 +100,26 @@ def gravity_magnitude(arm: Arm | Robot) -> float:
     return -z
 
 
+def rrp_values(arm: Arm) -> dict[str, float]:
+    """The RRP arm's parameter values [m, kg] and ``g`` [m/s²], by symbol name.
+
+    Raises
+    ------
+    InvalidValueError
+        If its gravity is not along -z.
+    """
+    values = {name: float(getattr(arm.params, name)) for name in RRP_PARAMETERS}
+    values["g"] = gravity_magnitude(arm)
+    return values
+
+
 def _rrp(arm: Arm, snap_tol_rad: float | None) -> Source:
     import sympy
 
     rendered = {name: sympy.Symbol(name, positive=True) for name in RRP_PARAMETERS}
     numbers = ExactNumbers(rendered, snap_tol_rad)
     tree = ExactTree.read(render_with(rendered), numbers, "rrp.urdf.xacro")
-    values = {name: float(getattr(arm.params, name)) for name in RRP_PARAMETERS}
-    values["g"] = gravity_magnitude(arm)
+    values = rrp_values(arm)
     plain = {symbol: sympy.Symbol(name) for name, symbol in rendered.items()}
     return Source(
         "RRP arm",

@@ -117,9 +117,8 @@ def text_of(eqs: Equations) -> EquationsText:
     joints = tuple((names[s], s.name, p) for s, p in zip(eqs.q, eqs.prismatic, strict=True))
     by_name = {symbol.name: latex for symbol, latex in names.items()}
     parameters = tuple((by_name[name], name) for name in eqs.values)
-    lines = []
-    for lhs, rhs, _ in eqs.latex_lines():
-        lines.append((lhs.rsplit("(", 1)[1][0], lhs, rhs))
+    parts = [part for part, printed, _ in eqs.parts() for _ in printed]
+    lines = [(part, lhs, rhs) for part, (lhs, rhs, _) in zip(parts, eqs.latex_lines(), strict=True)]
     residuals = ()
     if eqs.parameters:
         angles = {s: i for i, s in enumerate(eqs.q, start=1) if s in set(eqs.angles)}
