@@ -26,6 +26,13 @@ Tab = tuple[str, str]
 _VIEWER = 'var viewer = new MeshCat.Viewer(document.getElementById("meshcat-pane"));'
 
 
+def _commands_span(page: str) -> tuple[int, int] | None:
+    """Where the drawing commands of a meshcat snapshot are: after the viewer is made."""
+    start = page.find(_VIEWER)
+    end = page.find("</script>", start) if start >= 0 else -1
+    return (start + len(_VIEWER), end) if end >= 0 else None
+
+
 def commands_of(page: str) -> str | None:
     """The drawing commands of a meshcat snapshot, as JavaScript that runs them in order.
 
@@ -34,11 +41,12 @@ def commands_of(page: str) -> str | None:
     each is decoded and handed to the viewer at once, in the page's order. None if the
     page is not laid out as meshcat writes its snapshots.
     """
-    start = page.find(_VIEWER)
-    end = page.find("</script>", start) if start >= 0 else -1
-    if end < 0:
+    span = _commands_span(page)
+    if span is None:
         return None
-    blobs = re.findall(r"data:application/octet-binary;base64,([A-Za-z0-9+/=]+)", page[start:end])
+    blobs = re.findall(
+        r"data:application/octet-binary;base64,([A-Za-z0-9+/=]+)", page[slice(*span)]
+    )
     return "".join(
         f'viewer.handle_command_bytearray(Uint8Array.from(atob("{blob}"), c => c.charCodeAt(0)));\n'
         for blob in blobs
@@ -47,12 +55,11 @@ def commands_of(page: str) -> str | None:
 
 def synchronous_page(page: str) -> str:
     """``page`` with its drawing commands run in order as the page loads (see above)."""
-    commands = commands_of(page)
-    if commands is None:
+    span = _commands_span(page)
+    if span is None:
         return page
-    start = page.find(_VIEWER) + len(_VIEWER)
-    end = page.find("</script>", start)
-    return page[:start] + "\n" + commands + page[end:]
+    start, end = span
+    return page[:start] + "\n" + (commands_of(page) or "") + page[end:]
 
 
 def open_tab(devtools: Devtools, url: str, size_px: tuple[int, int], *, load: bool) -> Tab:
