@@ -117,17 +117,7 @@ def tip_position(robot: yourdfpy.URDF, q: Array, frame: str = "tip") -> Array:
 
 def link_centres(robot: yourdfpy.URDF, q: Array) -> dict[str, tuple[float, Array]]:
     """Mass [kg] and centre of mass [m], base frame, of every link with a mass, at ``q``."""
-    robot.update_cfg(np.asarray(q, dtype=float))
-    out = {}
-    for name, link in robot.link_map.items():
-        if link.inertial is None or link.inertial.mass == 0:
-            continue
-        origin = np.eye(4) if link.inertial.origin is None else link.inertial.origin
-        out[name] = (
-            link.inertial.mass,
-            (robot.get_transform(name, robot.base_link) @ origin)[:3, 3],
-        )
-    return out
+    return {name: (mass, centre) for name, (mass, centre, _) in _link_frames(robot, q).items()}
 
 
 def potential_energy(robot: yourdfpy.URDF, q: Array, gravity: Array) -> float:
