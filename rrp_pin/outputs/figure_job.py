@@ -18,7 +18,7 @@ import traceback
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from rrp_pin.outputs.plots import make_figures, save_figures
+from rrp_pin.outputs.plots import write_figures
 from rrp_pin.result import Analysis
 
 if TYPE_CHECKING:
@@ -29,7 +29,7 @@ __all__ = ["FigureJob", "start_figures"]
 
 def _draw(analysis: Analysis, folder: Path, sender: Connection) -> None:
     try:
-        save_figures(make_figures(analysis), folder)
+        write_figures(analysis, folder)
         sender.send("")
     except Exception as error:  # sent to the parent, which raises it
         last = traceback.extract_tb(error.__traceback__)[-1]
@@ -53,7 +53,7 @@ class FigureJob:
         self._process = None
         self._error = ""
         if not fork:
-            save_figures(make_figures(analysis), folder)
+            write_figures(analysis, folder)
             return
         _compute_first(analysis)
         context = multiprocessing.get_context("fork")

@@ -1,6 +1,9 @@
 """What every time-series figure shares: its axes stacked over time, and the switch marks.
 
-Used by :mod:`rrp_pin.outputs.plots` and :mod:`rrp_pin.outputs.motion_plots`.
+Used by :mod:`rrp_pin.outputs.plots` and :mod:`rrp_pin.outputs.motion_plots`. A figure's
+set-up (its axes and, at the first drawing, their ticks) costs about a quarter of its
+drawing time, so :class:`Figures` can hand out a figure already drawn and saved, emptied,
+instead of a new one: the pictures are the same to the byte (the tests check it).
 """
 
 from __future__ import annotations
@@ -16,7 +19,7 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["MAX_PLOTTED", "mark_switch_times", "new_figure", "plotted"]
+__all__ = ["MAX_PLOTTED", "Figures", "mark_switch_times", "new_figure", "plotted"]
 
 MAX_PLOTTED = 4000
 """A long run's figures draw at most about this many samples (the table has them all)."""
@@ -36,6 +39,48 @@ def new_figure(rows: int) -> tuple[Figure, list[Axes]]:
     )
     axes = figure.subplots(rows, 1, sharex=True, squeeze=False, gridspec_kw={"hspace": 0.08})[:, 0]
     return figure, list(axes)
+
+
+def _emptied(axes: list[Axes]) -> None:
+    """Axes as :func:`new_figure` makes them: no artists, autoscaled, the colours restarted."""
+    from matplotlib import rcParams
+
+    for ax in axes:
+        for artist in (*ax.lines, *ax.texts, *ax.patches, *ax.collections):
+            artist.remove()
+        if ax.legend_ is not None:
+            ax.legend_.remove()
+        ax.relim()
+        ax.set_autoscale_on(True)
+        ax.set_prop_cycle(None)
+        for label in (ax.xaxis.label, ax.yaxis.label):
+            label.set_text("")
+            label.set_fontsize(rcParams["axes.labelsize"])
+
+
+class Figures:
+    """Where each figure's stacked axes come from (:func:`new_figure`).
+
+    Parameters
+    ----------
+    reuse
+        Hand out the last figure of the same number of rows, emptied, instead of a new
+        one. That figure is then no longer the one handed out before: use it only where
+        each figure is saved before the next is made.
+    """
+
+    def __init__(self, *, reuse: bool = False) -> None:
+        self._reuse = reuse
+        self._made: dict[int, tuple[Figure, list[Axes]]] = {}
+
+    def new(self, rows: int) -> tuple[Figure, list[Axes]]:
+        """A figure of ``rows`` axes stacked over one time axis."""
+        if self._reuse and rows in self._made:
+            figure, axes = self._made[rows]
+            _emptied(axes)
+            return figure, axes
+        self._made[rows] = new_figure(rows)
+        return self._made[rows]
 
 
 def mark_switch_times(axes: list[Axes], analysis: Analysis) -> None:

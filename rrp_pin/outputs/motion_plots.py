@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from rrp_pin.describe import effort_scale, effort_symbol
-from rrp_pin.outputs.figure_parts import mark_switch_times, new_figure, plotted
+from rrp_pin.outputs.figure_parts import Figures, mark_switch_times, plotted
 from rrp_pin.result import Analysis
 
 if TYPE_CHECKING:
@@ -20,10 +20,10 @@ if TYPE_CHECKING:
 __all__ = ["capacity_figure", "dynamics_figure", "speeds_figure"]
 
 
-def dynamics_figure(analysis: Analysis) -> Figure:
+def dynamics_figure(analysis: Analysis, figures: Figures) -> Figure:
     """Per joint: the holding (quasi-static) effort and the dynamic one, total + inertial."""
     joints = list(range(len(analysis.joint_names)))
-    figure, axes = new_figure(len(joints))
+    figure, axes = figures.new(len(joints))
     rows = plotted(analysis)
     t = analysis.t_s[rows]
     for ax, j in zip(axes, joints, strict=True):
@@ -50,10 +50,10 @@ def dynamics_figure(analysis: Analysis) -> Figure:
     return figure
 
 
-def speeds_figure(analysis: Analysis) -> Figure:
+def speeds_figure(analysis: Analysis, figures: Figures) -> Figure:
     """Per joint: its speed along the motion, and its URDF velocity limit."""
     joints = list(range(len(analysis.joint_names)))
-    figure, axes = new_figure(len(joints))
+    figure, axes = figures.new(len(joints))
     limits = np.asarray(analysis.arm.model.velocityLimit, dtype=float)
     for ax, j in zip(axes, joints, strict=True):
         name = analysis.joint_names[j]
@@ -71,10 +71,10 @@ def speeds_figure(analysis: Analysis) -> Figure:
     return figure
 
 
-def capacity_figure(analysis: Analysis) -> Figure:
+def capacity_figure(analysis: Analysis, figures: Figures) -> Figure:
     """The three force capabilities [N] over time, and the case's force for scale."""
     capacity = analysis.capacity
-    figure, (ax,) = new_figure(1)
+    figure, (ax,) = figures.new(1)
     series = (
         ("along_force", capacity.along_force, "along the case's force"),
         ("min", capacity.every_direction, "in every direction"),

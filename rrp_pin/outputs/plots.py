@@ -10,13 +10,14 @@ can find it and compare its data with the table.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rrp_pin.describe import ROUNDING_SI, effort_scale, effort_symbol
-from rrp_pin.outputs.figure_parts import mark_switch_times, new_figure, plotted
+from rrp_pin.outputs.figure_parts import Figures, mark_switch_times, plotted
 from rrp_pin.outputs.motion_plots import capacity_figure, dynamics_figure, speeds_figure
 from rrp_pin.outputs.seed_table import SEED_COLUMNS, is_seed_case, load_appendix
 from rrp_pin.result import Analysis
@@ -25,7 +26,7 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["PLOT_FILES", "make_figures", "save_figures"]
+__all__ = ["PLOT_FILES", "make_figures", "save_figures", "write_figures"]
 
 PLOT_FILES = {
     "force": "force_efforts.png",
@@ -43,9 +44,11 @@ _DENSE_POINTS = 400
 _MAX_MARKED_SAMPLES = 60  # more samples than this are drawn as a plain line
 
 
-def _effort_figure(analysis: Analysis, part: str, joints: list[int], title: str) -> Figure:
+def _effort_figure(
+    analysis: Analysis, part: str, joints: list[int], title: str, figures: Figures
+) -> Figure:
     series = getattr(analysis, part)
-    figure, axes = new_figure(len(joints))
+    figure, axes = figures.new(len(joints))
     rows = plotted(analysis)
     marker = "o" if len(analysis.t_s) <= _MAX_MARKED_SAMPLES else None
     for ax, j in zip(axes, joints, strict=True):
@@ -87,11 +90,11 @@ def _vector_text(values: tuple[float, float, float], unit: str) -> str:
     return "(" + ", ".join(f"{v:g}" for v in values) + f") {unit}"
 
 
-def _profile_figure(analysis: Analysis) -> Figure:
+def _profile_figure(analysis: Analysis, figures: Figures) -> Figure:
     task = analysis.task
     dense = np.linspace(0.0, task.duration_s, _DENSE_POINTS)
     dense = np.unique(np.concatenate([dense, task.switch_times_s]))
-    figure, axes = new_figure(3)
+    figure, axes = figures.new(3)
     rows = (
         ("acceleration", task.acceleration, "a (mm/s²)"),
         ("velocity", task.velocity, "v (mm/s)"),
@@ -124,6 +127,35 @@ def _profile_figure(analysis: Analysis) -> Figure:
     return figure
 
 
+_Builder = Callable[[Figures], "Figure"]
+
+
+def _builders(analysis: Analysis, zero_tol: float) -> dict[str, _Builder]:
+    """How to draw each figure, in :data:`PLOT_FILES` order."""
+    case = analysis.case
+    everyone = list(range(len(analysis.joint_names)))
+    loaded = [j for j in everyone if np.max(np.abs(analysis.gravity[:, j])) > zero_tol]
+    idle = [effort_symbol(analysis.joint_names[j]) for j in everyone if j not in loaded]
+    gravity_title = f"Under gravity g = {_vector_text(case.gravity_world, 'm/s²')} only"
+    if idle:
+        gravity_title += f" ({', '.join(idle)} = 0 throughout)"
+    force_title = (
+        f"Under the tip force F = {_vector_text(case.force_world, 'N')} only\n{_CONVENTION} (−Jᵀ F)"
+    )
+    total_title = f"Under gravity and the tip force together\n{_CONVENTION} (dV/dq − Jᵀ F)"
+    return {
+        "force": lambda f: _effort_figure(analysis, "force", everyone, force_title, f),
+        "gravity": lambda f: _effort_figure(
+            analysis, "gravity", loaded or everyone, f"{gravity_title}\n{_CONVENTION} (dV/dq)", f
+        ),
+        "total": lambda f: _effort_figure(analysis, "total", everyone, total_title, f),
+        "profile": lambda f: _profile_figure(analysis, f),
+        "dynamics": lambda f: dynamics_figure(analysis, f),
+        "speeds": lambda f: speeds_figure(analysis, f),
+        "capacity": lambda f: capacity_figure(analysis, f),
+    }
+
+
 def make_figures(analysis: Analysis, *, zero_tol: float = 1e-12) -> dict[str, Figure]:
     """Build the seven figures of an analysis.
 
@@ -142,44 +174,34 @@ def make_figures(analysis: Analysis, *, zero_tol: float = 1e-12) -> dict[str, Fi
         ``"force"``, ``"gravity"``, ``"total"``, ``"profile"``, ``"dynamics"``,
         ``"speeds"`` and ``"capacity"`` figures.
     """
-    case = analysis.case
-    everyone = list(range(len(analysis.joint_names)))
-    loaded = [j for j in everyone if np.max(np.abs(analysis.gravity[:, j])) > zero_tol]
-    idle = [effort_symbol(analysis.joint_names[j]) for j in everyone if j not in loaded]
-    gravity_title = f"Under gravity g = {_vector_text(case.gravity_world, 'm/s²')} only"
-    if idle:
-        gravity_title += f" ({', '.join(idle)} = 0 throughout)"
-    return {
-        "force": _effort_figure(
-            analysis,
-            "force",
-            everyone,
-            f"Under the tip force F = {_vector_text(case.force_world, 'N')} only\n"
-            f"{_CONVENTION} (−Jᵀ F)",
-        ),
-        "gravity": _effort_figure(
-            analysis, "gravity", loaded or everyone, f"{gravity_title}\n{_CONVENTION} (dV/dq)"
-        ),
-        "total": _effort_figure(
-            analysis,
-            "total",
-            everyone,
-            f"Under gravity and the tip force together\n{_CONVENTION} (dV/dq − Jᵀ F)",
-        ),
-        "profile": _profile_figure(analysis),
-        "dynamics": dynamics_figure(analysis),
-        "speeds": speeds_figure(analysis),
-        "capacity": capacity_figure(analysis),
-    }
+    figures = Figures()
+    return {key: build(figures) for key, build in _builders(analysis, zero_tol).items()}
+
+
+def _save(figure: Figure, path: Path) -> None:
+    options = {"metadata": {"Software": None}, "pil_kwargs": {"compress_level": 1}}
+    figure.savefig(path, format="png", **options)
 
 
 def save_figures(figures: dict[str, Figure], folder: Path) -> dict[str, Path]:
     """Save each figure as PNG under its :data:`PLOT_FILES` name; return the paths."""
     out = {}
     for key, figure in figures.items():
-        path = Path(folder) / PLOT_FILES[key]
-        figure.savefig(
-            path, format="png", metadata={"Software": None}, pil_kwargs={"compress_level": 1}
-        )
-        out[key] = path
+        out[key] = Path(folder) / PLOT_FILES[key]
+        _save(figure, out[key])
+    return out
+
+
+def write_figures(analysis: Analysis, folder: Path, *, zero_tol: float = 1e-12) -> dict[str, Path]:
+    """Draw and save the figures of :func:`make_figures` one by one; return the paths.
+
+    The same files as ``save_figures(make_figures(analysis), folder)``, in about three
+    quarters of the time: each figure reuses the axes of the last one saved with as many
+    rows (:class:`~rrp_pin.outputs.figure_parts.Figures`).
+    """
+    figures = Figures(reuse=True)
+    out = {}
+    for key, build in _builders(analysis, zero_tol).items():
+        out[key] = Path(folder) / PLOT_FILES[key]
+        _save(build(figures), out[key])
     return out

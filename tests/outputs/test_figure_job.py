@@ -24,7 +24,7 @@ def test_a_failure_in_the_child_is_one_line_in_the_parent(tmp_path, seed_arm, mo
     def broken(*_args, **_kwargs):
         raise ValueError("no figures today")
 
-    monkeypatch.setattr(figure_job, "make_figures", broken)
+    monkeypatch.setattr(figure_job, "write_figures", broken)
     job = start_figures(rrp_pin.analyze(rrp_pin.Case(), seed_arm), tmp_path)
     with pytest.raises(RuntimeError, match=r"^the figures failed: ValueError: no figures today \("):
         job.wait(timeout_s=120)

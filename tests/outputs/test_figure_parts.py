@@ -1,0 +1,61 @@
+"""Reused figures draw the same pixels as new ones."""
+
+from __future__ import annotations
+
+import io
+
+import pytest
+
+import rrp_pin
+from rrp_pin.outputs.figure_parts import Figures
+from rrp_pin.outputs.motion_plots import dynamics_figure, speeds_figure
+from rrp_pin.outputs.plots import PLOT_FILES, make_figures, save_figures, write_figures
+
+
+def _png(figure) -> bytes:
+    stream = io.BytesIO()
+    figure.savefig(stream, format="png", metadata={"Software": None})
+    return stream.getvalue()
+
+
+@pytest.fixture(scope="module")
+def seed_analysis() -> rrp_pin.Analysis:
+    return rrp_pin.analyze()
+
+
+@pytest.fixture(scope="module")
+def no_force() -> rrp_pin.Analysis:
+    """No tip force: the force figure's axes are flat (fixed limits), the next autoscaled."""
+    return rrp_pin.analyze(rrp_pin.Case(force_world=(0.0, 0.0, 0.0), rate_hz=20.0))
+
+
+@pytest.mark.parametrize("name", ["seed_analysis", "task_analysis", "no_force"])
+def test_written_figures_are_the_bytes_of_new_figures_saved(name, request, tmp_path):
+    analysis = request.getfixturevalue(name)
+    new, reused = tmp_path / "new", tmp_path / "reused"
+    new.mkdir()
+    reused.mkdir()
+    save_figures(make_figures(analysis), new)
+    paths = write_figures(analysis, reused)
+    assert {key: path.name for key, path in paths.items()} == PLOT_FILES
+    for file in PLOT_FILES.values():
+        assert (reused / file).read_bytes() == (new / file).read_bytes(), file
+
+
+def test_a_reused_figure_forgets_the_last_ones_labels_and_lines(seed_analysis):
+    shelf = Figures(reuse=True)
+    first = speeds_figure(seed_analysis, shelf)  # small axis labels, limit lines
+    figure, axes = shelf.new(3)
+    assert figure is first
+    assert all(not ax.lines and not ax.texts and not ax.patches for ax in axes)
+    assert all(ax.yaxis.label.get_text() == "" for ax in axes)
+    dynamics = dynamics_figure(seed_analysis, shelf)  # drawn on the emptied axes
+    assert dynamics is first
+    assert _png(dynamics) == _png(make_figures(seed_analysis)["dynamics"])
+
+
+def test_new_figures_are_not_reused(seed_analysis):
+    shelf = Figures()
+    assert shelf.new(3)[0] is not shelf.new(3)[0]
+    reusing = Figures(reuse=True)
+    assert reusing.new(3)[0] is not reusing.new(2)[0]
