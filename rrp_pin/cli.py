@@ -107,22 +107,22 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
 
         print("\n".join(catalog_lines()))
         return 0
-    from rrp_pin.case import seed_case
-    from rrp_pin.config import load_config
-    from rrp_pin.design.envelope import not_for_robots
-    from rrp_pin.model.params import ArmParams
-
     out: Path = args.out
     if out.exists() and not out.is_dir():
         raise InvalidValueError("--out", str(out), "a folder (this is a file)")
-    case = load_config(args.config) if args.config is not None else seed_case()
-    if args.envelope and not isinstance(case.arm, ArmParams):
-        raise not_for_robots(case.arm.name)
     with contextlib.ExitStack() as stack:
         browser = None
-        if not args.no_still:  # Chromium comes up while the model and analysis are made
+        if not args.no_still:  # Chromium starts first, while NumPy, the case, model... load
             with contextlib.suppress(RenderError):  # write_artifacts says why, in one note
-                browser = stack.enter_context(contextlib.closing(launch_browser()))
+                browser = stack.enter_context(contextlib.closing(launch_browser(warm=False)))
+        from rrp_pin.case import seed_case
+        from rrp_pin.config import load_config
+        from rrp_pin.design.envelope import not_for_robots
+        from rrp_pin.model.params import ArmParams
+
+        case = load_config(args.config) if args.config is not None else seed_case()
+        if args.envelope and not isinstance(case.arm, ArmParams):
+            raise not_for_robots(case.arm.name)
         return _analyse_and_write(args, case, browser, clock)
 
 
@@ -135,6 +135,8 @@ def _analyse_and_write(
     out: Path = args.out
     with clock.stage("imports"):
         _import_heavy_modules()
+        if browser is not None:
+            browser.open_viewer()
         from rrp_pin.analysis import analyze
         from rrp_pin.describe import summary
         from rrp_pin.model.arm import build_arm

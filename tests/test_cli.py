@@ -127,8 +127,9 @@ def test_without_chromium_the_run_says_so_in_one_line_and_goes_on(tmp_path, monk
     result = run(cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert result.stderr == (
-        "note: cannot render the scene still: no Chromium found; install Debian's chromium or "
-        "set RRP_PIN_CHROMIUM; going on without scene.png\n"
+        "note: cannot render the scene still: no Chromium found; install Debian's "
+        "chromium-headless-shell (or chromium) or set RRP_PIN_CHROMIUM; going on without "
+        "scene.png\n"
     )
     names = sorted(p.name for p in (tmp_path / "out").iterdir())
     assert names == sorted(set(OUTPUTS) - {"scene.png"})

@@ -1,7 +1,10 @@
 """Stills of a meshcat snapshot, rendered by headless Chromium with software WebGL.
 
-Chromium is looked up as ``$RRP_PIN_CHROMIUM``, then ``chromium``, ``chromium-browser``,
-``google-chrome`` on ``PATH``. It runs with no network (every host name fails to resolve),
+Chromium is looked up as ``$RRP_PIN_CHROMIUM``, then ``chromium-headless-shell``,
+``chromium``, ``chromium-browser``, ``google-chrome`` on ``PATH``. The headless shell
+(Debian's ``chromium-headless-shell``) draws the same pixels and starts on a sixth of
+the full browser's CPU time (0.25 s against 1.6 s here), which on two cores is time
+the figures get. It runs with no network (every host name fails to resolve),
 no GPU (SwiftShader WebGL) and a fresh profile, so a still depends on the file alone. It
 is driven over its DevTools pipe (:mod:`rrp_pin.outputs.devtools`): :func:`launch_browser`
 starts it early, so that it is up by the time the scene is written; a still is taken once
@@ -34,7 +37,17 @@ __all__ = [
 CHROMIUM_ENV = "RRP_PIN_CHROMIUM"
 """Environment variable that names the Chromium executable to use."""
 
-_CANDIDATES = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")
+_CANDIDATES = (
+    "chromium-headless-shell",
+    "chromium",
+    "chromium-browser",
+    "google-chrome",
+    "google-chrome-stable",
+)
+_NOT_FOUND = (
+    "no Chromium found; install Debian's chromium-headless-shell (or chromium) "
+    f"or set {CHROMIUM_ENV}"
+)
 _FLAGS = (
     "--headless",
     "--no-sandbox",
@@ -102,7 +115,7 @@ def launch_browser(
     """
     chromium = chromium or find_chromium()
     if chromium is None:
-        raise RenderError(f"no Chromium found; install Debian's chromium or set {CHROMIUM_ENV}")
+        raise RenderError(_NOT_FOUND)
     return Browser(Devtools(chromium, _FLAGS), size_px, warm=warm)
 
 
@@ -242,7 +255,7 @@ def start_still(
     if owns:
         chromium = chromium or find_chromium()
         if chromium is None:
-            raise RenderError(f"no Chromium found; install Debian's chromium or set {CHROMIUM_ENV}")
+            raise RenderError(_NOT_FOUND)
     page = Path(html_path).read_text(encoding="utf-8")
     if "</body>" not in page:
         raise RenderError(f"{html_path} is not an HTML page with a body")

@@ -43,7 +43,7 @@ def _compute_first(analysis: Analysis) -> None:
     for part in (analysis, analysis.fine):
         if part is not None:
             _ = part.dynamic, part.joint_velocity, part.total
-    _ = analysis.capacity, analysis.quasi_static, analysis.telling_samples
+    _ = analysis.capacity, analysis.quasi_static
 
 
 class FigureJob:

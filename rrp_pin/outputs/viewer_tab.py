@@ -98,7 +98,8 @@ class Browser:
     size_px
         The size of the tab [px], that of the still.
     warm
-        Whether to open the viewer tab (in the background, now).
+        Whether to open the viewer tab (in the background, now); else
+        :meth:`open_viewer` opens it later.
     """
 
     def __init__(self, devtools: Devtools, size_px: tuple[int, int], *, warm: bool) -> None:
@@ -110,12 +111,22 @@ class Browser:
         self._page = Path(self._work.name) / "viewer.html"
         self._thread = threading.Thread(target=self._open, name="rrp-pin-viewer", daemon=True)
         if warm:
-            # The page is made here: importing meshcat in the thread while the main thread
-            # imports it too deadlocks Python's module locks.
-            from rrp_pin.outputs.meshcat_window import RecordingWindow
+            self.open_viewer()
 
-            self._page.write_text(RecordingWindow().get_scene(), encoding="utf-8")
-            self._thread.start()
+    def open_viewer(self) -> None:
+        """Open the tab with meshcat's viewer, in the background (once; later calls do nothing).
+
+        Chromium can be started first and the tab opened once the caller has imported
+        what it needs: the page is made from meshcat's files, here, because importing
+        meshcat in the thread while the main thread imports it too deadlocks Python's
+        module locks.
+        """
+        if self._thread.is_alive() or self._page.exists():
+            return
+        from rrp_pin.outputs.meshcat_window import RecordingWindow
+
+        self._page.write_text(RecordingWindow().get_scene(), encoding="utf-8")
+        self._thread.start()
 
     def _open(self) -> None:  # no imports here (see above)
         try:

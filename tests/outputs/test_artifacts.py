@@ -34,8 +34,9 @@ def test_a_run_without_a_still_removes_an_old_one(tmp_path, seed_arm, monkeypatc
     monkeypatch.setenv("RRP_PIN_CHROMIUM", str(tmp_path / "none"))
     written = write_artifacts(rrp_pin.analyze(rrp_pin.Case(), seed_arm), seed_arm, out)
     assert written.notes == (
-        "cannot render the scene still: no Chromium found; install Debian's chromium or set "
-        "RRP_PIN_CHROMIUM; going on without scene.png",
+        "cannot render the scene still: no Chromium found; install Debian's "
+        "chromium-headless-shell (or chromium) or set RRP_PIN_CHROMIUM; going on without "
+        "scene.png",
     )
     assert not (out / "scene.png").exists()
 

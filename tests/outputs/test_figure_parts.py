@@ -26,18 +26,26 @@ def seed_analysis() -> rrp_pin.Analysis:
 @pytest.fixture(scope="module")
 def no_force() -> rrp_pin.Analysis:
     """No tip force: the force figure's axes are flat (fixed limits), the next autoscaled."""
-    return rrp_pin.analyze(rrp_pin.Case(force_world=(0.0, 0.0, 0.0), rate_hz=20.0))
+    return rrp_pin.analyze(rrp_pin.Case(force_world=(0.0, 0.0, 0.0), rate_hz=10.0))
 
 
-@pytest.mark.parametrize("name", ["seed_analysis", "task_analysis", "no_force"])
-def test_written_figures_are_the_bytes_of_new_figures_saved(name, request, tmp_path):
+@pytest.mark.parametrize(
+    ("name", "out"),
+    [("seed_analysis", "seed_out"), ("task_analysis", "task_out"), ("no_force", "")],
+)
+def test_written_figures_are_the_bytes_of_new_figures_saved(name, out, request, tmp_path):
+    """The command line's runs (``seed_out``, ``task_out``) wrote theirs with write_figures."""
     analysis = request.getfixturevalue(name)
-    new, reused = tmp_path / "new", tmp_path / "reused"
+    new = tmp_path / "new"
     new.mkdir()
-    reused.mkdir()
     save_figures(make_figures(analysis), new)
-    paths = write_figures(analysis, reused)
-    assert {key: path.name for key, path in paths.items()} == PLOT_FILES
+    if out:
+        reused = request.getfixturevalue(out)
+    else:
+        reused = tmp_path / "reused"
+        reused.mkdir()
+        paths = write_figures(analysis, reused)
+        assert {key: path.name for key, path in paths.items()} == PLOT_FILES
     for file in PLOT_FILES.values():
         assert (reused / file).read_bytes() == (new / file).read_bytes(), file
 

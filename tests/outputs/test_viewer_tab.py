@@ -74,3 +74,12 @@ def test_the_warm_tab_is_taken_once_and_only_for_its_size():
     assert cold.take_tab(SIZE) is None
     for browser in (same, other, cold):
         browser.close()
+
+
+def test_a_cold_browser_opens_its_viewer_tab_when_asked_once():
+    browser = Browser(_FakeDevtools(), SIZE, warm=False)
+    browser.open_viewer()
+    browser.open_viewer()  # already open: nothing more
+    assert browser.take_tab(SIZE) == ("t", "s")
+    assert browser.take_tab(SIZE) is None
+    browser.close()
