@@ -12,6 +12,7 @@ their lambdified functions against the batch API); then
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import statistics
 import subprocess
@@ -199,7 +200,18 @@ def bench_polytopes(jacobians: np.ndarray, bias: np.ndarray, limits: np.ndarray)
 _BARE = "import pinocchio, meshcat, matplotlib.pyplot"
 
 
+def _machine_cpu_s() -> float:
+    """CPU time [s] the whole machine has spent (every process: Chromium's too), or NaN."""
+    try:
+        user, nice, system = Path("/proc/stat").read_text().split()[1:4]
+    except (OSError, ValueError):
+        return float("nan")
+    return (int(user) + int(nice) + int(system)) / os.sysconf("SC_CLK_TCK")
+
+
 def _analyze_once(out: Path, config: Path | None = None) -> tuple[float, dict[str, float]]:
+    """The wall time of one run, and its stages with ``cpu``: the machine's CPU time in it."""
+    cpu = _machine_cpu_s()
     start = time.perf_counter()
     extra = ["--config", str(config)] if config is not None else []
     done = subprocess.run(
@@ -218,6 +230,7 @@ def _analyze_once(out: Path, config: Path | None = None) -> tuple[float, dict[st
     wall = time.perf_counter() - start
     line = next(x for x in done.stderr.splitlines() if x.startswith("timings: "))
     stages = {name: float(s) for name, s in re.findall(r"(\w+) ([\d.]+) s", line)}
+    stages["cpu"] = _machine_cpu_s() - cpu
     return wall, stages
 
 
@@ -248,10 +261,17 @@ def bench_analyze(runs: int, warm_ups: int = 1, robot: bool = True) -> None:
     median = statistics.median(walls)
     stages = results[walls.index(median)][1]
     total = stages.pop("total")
+    cpu = stages.pop("cpu")
     outside = median - total
     bare_median = statistics.median(bare)
+    from rrp_pin.outputs.browser import find_chromium
+
     print(f"analyze.py on the seed case, every artefact, {runs} runs after {warm_ups} warm-ups:")
     print(f"  wall: median {median:.2f} s (min {min(walls):.2f}, max {max(walls):.2f})")
+    print(
+        f"  CPU of the machine in the median run: {cpu:.2f} s on {os.cpu_count()} cores "
+        f"(the still by {find_chromium()})"
+    )
     print(
         f"  bare imports ({_BARE}): median {bare_median:.2f} s; "
         f"ratio analyze/bare = {median / bare_median:.2f}x"

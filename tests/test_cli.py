@@ -600,6 +600,7 @@ def test_bench_script_prints_its_ratios(tmp_path):
     assert re.search(r"largest difference \d\.\de-1[2-9]", result.stdout)
     assert "largest stage: " in result.stdout
     assert re.search(r"ratio analyze/bare = [\d.]+x", result.stdout)
+    assert re.search(r"CPU of the machine in the median run: [\d.]+ s on \d+ cores", result.stdout)
     assert re.search(r"ratio loop/batch = [\d.]+x; largest difference", result.stdout)
     assert re.search(r"force capability of 3000 random poses", result.stdout)
     assert re.search(
