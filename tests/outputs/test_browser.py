@@ -107,6 +107,17 @@ def test_find_chromium_honours_the_environment(monkeypatch, tmp_path):
     assert not (tmp_path / "scene.png").exists()
 
 
+def test_the_headless_shell_comes_before_the_full_chromium_on_the_path(monkeypatch, tmp_path):
+    monkeypatch.delenv(CHROMIUM_ENV, raising=False)
+    for name in ("chromium", "chromium-headless-shell"):
+        (tmp_path / name).write_text("#!/bin/sh\n")
+        (tmp_path / name).chmod(0o755)
+    monkeypatch.setenv("PATH", str(tmp_path))
+    assert find_chromium() == tmp_path / "chromium-headless-shell"
+    (tmp_path / "chromium-headless-shell").unlink()
+    assert find_chromium() == tmp_path / "chromium"
+
+
 def test_a_file_that_is_not_a_page_is_refused(tmp_path):
     text = tmp_path / "notes.txt"
     text.write_text("no html here")
