@@ -42,11 +42,17 @@ def new_figure(rows: int) -> tuple[Figure, list[Axes]]:
 
 
 def _emptied(axes: list[Axes]) -> None:
-    """Axes as :func:`new_figure` makes them: no artists, autoscaled, the colours restarted."""
+    """Axes as :func:`new_figure` makes them: no artists, autoscaled, the colours restarted.
+
+    Every kind of artist the figures add goes (lines, texts and annotations, spans,
+    collections, images, the legend), and the labels and title are blanked at their
+    default sizes; the byte-for-byte tests of ``tests/outputs/test_figure_parts.py``
+    hold this to what a new figure draws.
+    """
     from matplotlib import rcParams
 
     for ax in axes:
-        for artist in (*ax.lines, *ax.texts, *ax.patches, *ax.collections):
+        for artist in (*ax.lines, *ax.texts, *ax.patches, *ax.collections, *ax.images):
             artist.remove()
         if ax.legend_ is not None:
             ax.legend_.remove()
@@ -56,6 +62,7 @@ def _emptied(axes: list[Axes]) -> None:
         for label in (ax.xaxis.label, ax.yaxis.label):
             label.set_text("")
             label.set_fontsize(rcParams["axes.labelsize"])
+        ax.set_title("")
 
 
 class Figures:
