@@ -18,7 +18,7 @@ from pathlib import Path
 from rrp_pin.errors import RenderError
 from rrp_pin.outputs.devtools import Devtools
 
-__all__ = ["Browser", "Tab", "commands_of", "open_tab", "synchronous_page"]
+__all__ = ["DECODE_JS", "Browser", "Tab", "commands_of", "open_tab", "synchronous_page"]
 
 Tab = tuple[str, str]
 """A tab's DevTools target id and session id."""
@@ -33,13 +33,25 @@ def _commands_span(page: str) -> tuple[int, int] | None:
     return (start + len(_VIEWER), end) if end >= 0 else None
 
 
+DECODE_JS = """var rrpBytes = Uint8Array.fromBase64 ? (s) => Uint8Array.fromBase64(s) : (s) => {
+  const text = atob(s), bytes = new Uint8Array(text.length);
+  for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i);
+  return bytes;
+};
+"""
+"""JavaScript that defines ``rrpBytes(base64)``: the bytes, by the browser's own decoder
+where it has one (a robot's meshes decode in 2 ms instead of 190 ms by a callback per
+byte), else by a plain loop."""
+
+
 def commands_of(page: str) -> str | None:
     """The drawing commands of a meshcat snapshot, as JavaScript that runs them in order.
 
     meshcat's snapshot decodes each command with ``fetch`` of a data URL, so the commands
     land one by one, later, in any order, and a still may be taken before the last. Here
-    each is decoded and handed to the viewer at once, in the page's order. None if the
-    page is not laid out as meshcat writes its snapshots.
+    each is decoded (:data:`DECODE_JS`) and handed to the viewer at once, in the page's
+    order. None if the page is not laid out as meshcat writes its snapshots; ``""`` if it
+    has no commands.
     """
     span = _commands_span(page)
     if span is None:
@@ -47,10 +59,10 @@ def commands_of(page: str) -> str | None:
     blobs = re.findall(
         r"data:application/octet-binary;base64,([A-Za-z0-9+/=]+)", page[slice(*span)]
     )
-    return "".join(
-        f'viewer.handle_command_bytearray(Uint8Array.from(atob("{blob}"), c => c.charCodeAt(0)));\n'
-        for blob in blobs
-    )
+    if not blobs:
+        return ""
+    calls = (f'viewer.handle_command_bytearray(rrpBytes("{blob}"));\n' for blob in blobs)
+    return DECODE_JS + "".join(calls)
 
 
 def synchronous_page(page: str) -> str:

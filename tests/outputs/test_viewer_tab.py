@@ -1,12 +1,14 @@
 """A still drawn into a tab that loaded meshcat's viewer beforehand is the page's still."""
 
+import base64
+import json
 import re
 
 import rrp_pin
 from rrp_pin.outputs.browser import launch_browser, start_still
 from rrp_pin.outputs.meshcat_window import RecordingWindow
 from rrp_pin.outputs.scene import scene_html
-from rrp_pin.outputs.viewer_tab import Browser, commands_of, synchronous_page
+from rrp_pin.outputs.viewer_tab import DECODE_JS, Browser, commands_of, open_tab, synchronous_page
 
 SIZE = (640, 480)
 
@@ -18,11 +20,37 @@ def test_the_commands_are_the_snapshots_own_in_order_and_run_at_once(task_analys
     page = scene_html(task_analysis)
     blobs = re.findall(r"octet-binary;base64,([A-Za-z0-9+/=]+)", page)
     commands = commands_of(page)
-    assert re.findall(r'atob\("([A-Za-z0-9+/=]+)"\)', commands) == blobs
+    assert re.findall(r'rrpBytes\("([A-Za-z0-9+/=]+)"\)', commands) == blobs
+    assert commands.startswith(DECODE_JS)
     assert page.count('fetch("data:application/octet-binary') == len(blobs) > 50
     assert 'fetch("data:application/octet-binary' not in synchronous_page(page)
     calls = "viewer.handle_command_bytearray("
     assert synchronous_page(page).count(calls) == page.count(calls)  # one for one
+
+
+def test_the_decoder_gives_pythons_bytes_with_and_without_the_browsers_own(chromium, rng):
+    blobs = [base64.b64encode(rng.bytes(n)).decode() for n in (0, 1, 2, 3, 1000, 65537)]
+    check = (
+        "(() => {"
+        + DECODE_JS
+        + f"const blobs = {json.dumps(blobs)};"
+        + "return JSON.stringify([Boolean(Uint8Array.fromBase64),"
+        + " blobs.map((b) => Array.from(rrpBytes(b)))]); })()"
+    )
+    browser = launch_browser(chromium, warm=False)
+    try:
+        _, session = open_tab(browser.devtools, "about:blank", SIZE, load=True)
+        found = {}
+        for kind, before in (("own", ""), ("loop", "delete Uint8Array.fromBase64;")):
+            reply = browser.devtools.call(
+                "Runtime.evaluate", {"expression": f"{before}{check}"}, session
+            )
+            found[kind] = json.loads(reply["result"]["value"])
+    finally:
+        browser.close()
+    expected = [list(base64.b64decode(blob)) for blob in blobs]
+    assert found["own"][1] == expected  # the browser's decoder where it has one
+    assert found["loop"] == [False, expected]
 
 
 def test_the_warm_tab_gives_the_same_picture_as_loading_the_page(tmp_path, chromium):
