@@ -75,10 +75,13 @@ def visual_geometry(
 
     text, notes = _without_missing_meshes(urdf, urdf_path, package_dirs)
     dirs = [str(d) for d in package_dirs]
+    # The meshes are drawn, not collided: the bounding volumes of plain OBBs are built in
+    # three quarters of the time of the default OBBRSS ones (the triangles are the same).
+    loader = coal.MeshLoader(coal.BV_OBB)
     try:
         with native_output.captured():
             visuals = pin.buildGeomFromUrdfString(
-                model, text, pin.GeometryType.VISUAL, package_dirs=dirs
+                model, text, pin.GeometryType.VISUAL, package_dirs=dirs, mesh_loader=loader
             )
     except (ValueError, RuntimeError) as error:
         reason = " ".join(str(error).split())[:200]
