@@ -62,7 +62,7 @@ def test_a_reused_figure_forgets_the_last_ones_labels_and_lines(seed_analysis):
     assert _png(dynamics) == _png(make_figures(seed_analysis)["dynamics"])
 
 
-def test_new_figures_are_not_reused(seed_analysis):
+def test_new_figures_are_not_reused():
     shelf = Figures()
     assert shelf.new(3)[0] is not shelf.new(3)[0]
     reusing = Figures(reuse=True)
