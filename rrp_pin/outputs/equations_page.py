@@ -11,6 +11,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from rrp_pin._markdown import table
+from rrp_pin.schema import SCHEMA
 
 if TYPE_CHECKING:
     from rrp_pin.symbolic.text import EquationsText
@@ -20,15 +21,15 @@ __all__ = ["EQUATIONS_MD", "equations_markdown", "equations_section"]
 EQUATIONS_MD = "equations.md"
 """File name of the equations page in an output folder."""
 
+_REPORT_NAMES = {"s3_max": "the report's l"}
 _MEANING = {
-    "d1": ("height of R2 above the base point O", "m"),
-    "s3_max": ("upper end of the stroke, length of link 3 (the report's l)", "m"),
-    "a2": ("length of link 2, lower end of the stroke", "m"),
-    "m1": ("mass of link 1", "kg"),
-    "m2": ("mass of link 2", "kg"),
-    "m3": ("mass of link 3", "kg"),
+    **{
+        name: (spec.doc + (f" ({_REPORT_NAMES[name]})" if name in _REPORT_NAMES else ""), spec.unit)
+        for name, spec in SCHEMA["arm"].items()
+    },
     "g": ("magnitude of gravity, which points along -z", "m/s²"),
 }
+"""Each parameter's meaning and unit: the config's ``[arm]`` keys (the schema's words)."""
 _PARTS = {
     "g": ("Gravity", "the report's eqs. 2.13-2.15", "$\\tau^{(g)} = \\partial V / \\partial q$"),
     "F": ("Tip force", "eqs. 2.6-2.8", "$\\tau^{(F)} = -J(q)^T F$, $F = (F_x, F_y, F_z)$ [N]"),
