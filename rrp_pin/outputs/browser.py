@@ -144,7 +144,7 @@ class StillJob:
         self._commands = commands_of(page)
         self._page = Path(self._work.name) / "still.html"
         still = "<script>" + self._still_js + "</script>"
-        page = synchronous_page(page).replace("</body>", still + "</body>", 1)
+        page = synchronous_page(page, self._commands).replace("</body>", still + "</body>", 1)
         self._page.write_text(page, encoding="utf-8")
         self._size_px = size_px
         self._picture: bytes | None = None

@@ -65,13 +65,18 @@ def commands_of(page: str) -> str | None:
     return DECODE_JS + "".join(calls)
 
 
-def synchronous_page(page: str) -> str:
-    """``page`` with its drawing commands run in order as the page loads (see above)."""
+def synchronous_page(page: str, commands: str | None = None) -> str:
+    """``page`` with its drawing commands run in order as the page loads (see above).
+
+    ``commands`` is ``commands_of(page)`` when the caller has it already.
+    """
     span = _commands_span(page)
     if span is None:
         return page
     start, end = span
-    return page[:start] + "\n" + (commands_of(page) or "") + page[end:]
+    if commands is None:
+        commands = commands_of(page) or ""
+    return page[:start] + "\n" + commands + page[end:]
 
 
 def open_tab(devtools: Devtools, url: str, size_px: tuple[int, int], *, load: bool) -> Tab:
