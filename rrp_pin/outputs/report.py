@@ -236,7 +236,7 @@ def _equations_section(eqs: EquationsText | None, files: ReportFiles) -> list[st
         return []
     link = (
         f" The same on its own page: [{files.equations_md}]({files.equations_md})."
-        if (files.equations_md)
+        if files.equations_md
         else ""
     )
     section = equations_section(eqs, level=2)
