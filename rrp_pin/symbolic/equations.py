@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 
 from rrp_pin.errors import ResultCheckError
 from rrp_pin.symbolic.derive import Derived, derive
-from rrp_pin.symbolic.exact import Snap
+from rrp_pin.symbolic.exact import Snap, largest_change_rad
 from rrp_pin.symbolic.identity import is_identity
 from rrp_pin.symbolic.latex import effort_latex, latex_of, symbol_latex
 from rrp_pin.symbolic.numeric import NumericEquations, lambdified
@@ -90,10 +90,20 @@ class Equations:
         return tuple(s for s, p in zip(self.q, self.prismatic, strict=True) if not p)
 
     @property
+    def angle_numbers(self) -> dict[sympy.Symbol, int]:
+        """Each angle's joint number from 1, for the ``C_i``/``S_i`` shorthand."""
+        angles = set(self.angles)
+        return {s: i for i, s in enumerate(self.q, start=1) if s in angles}
+
+    @property
+    def largest_snap_rad(self) -> float:
+        """The largest change a snap made to a URDF angle [rad]; 0 when none was snapped."""
+        return largest_change_rad(self.snaps)
+
+    @property
     def notes(self) -> tuple[str, ...]:
         """One line each on what was snapped and what could not be simplified in time."""
-        largest = max((s.change_rad for s in self.snaps), default=0.0)
-        return notes_on(len(self.snaps), largest, self.simplified)
+        return notes_on(len(self.snaps), self.largest_snap_rad, self.simplified)
 
     def parts(self) -> tuple[tuple[str, sympy.Matrix, sympy.Matrix], ...]:
         """``(part, printed, derived)`` for ``g``, ``F`` and, if derived, ``M``."""
@@ -112,8 +122,7 @@ class Equations:
 
     def latex_lines(self) -> tuple[tuple[str, str, sympy.Expr], ...]:
         """``(left side, right side, expression)`` of every equation, in LaTeX."""
-        names = self.latex_names()
-        angles = {s: i for i, s in enumerate(self.q, start=1) if s in set(self.angles)}
+        names, angles = self.latex_names(), self.angle_numbers
         out = []
         for part, printed, _ in self.parts():
             for index, expr in enumerate(printed, start=1):

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import logging
 import math
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -24,7 +24,7 @@ from rrp_pin.errors import ModelBuildError
 if TYPE_CHECKING:
     import sympy
 
-__all__ = ["SNAP_DENOMINATORS", "ExactNumbers", "Snap"]
+__all__ = ["SNAP_DENOMINATORS", "ExactNumbers", "Snap", "largest_change_rad"]
 
 SNAP_DENOMINATORS = (1, 2, 3, 4, 6, 8, 12)
 """The n of k π/n that an angle may be snapped to."""
@@ -157,4 +157,9 @@ class ExactNumbers:
     @property
     def largest_change_rad(self) -> float:
         """The largest change any snap made [rad]; 0 when nothing was snapped."""
-        return max((s.change_rad for s in self.snaps), default=0.0)
+        return largest_change_rad(self.snaps)
+
+
+def largest_change_rad(snaps: Iterable[Snap]) -> float:
+    """The largest change any of ``snaps`` made [rad]; 0 when there are none."""
+    return max((s.change_rad for s in snaps), default=0.0)

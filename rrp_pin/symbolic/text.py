@@ -121,7 +121,7 @@ def text_of(eqs: Equations) -> EquationsText:
     lines = [(part, lhs, rhs) for part, (lhs, rhs, _) in zip(parts, eqs.latex_lines(), strict=True)]
     residuals = ()
     if eqs.parameters:
-        angles = {s: i for i, s in enumerate(eqs.q, start=1) if s in set(eqs.angles)}
+        angles = eqs.angle_numbers
         residuals = tuple(
             (
                 item.where,
@@ -139,6 +139,6 @@ def text_of(eqs: Equations) -> EquationsText:
         lines=tuple(lines),
         simplified=eqs.simplified,
         snaps=tuple(str(s) for s in eqs.snaps),
-        largest_snap_rad=max((s.change_rad for s in eqs.snaps), default=0.0),
+        largest_snap_rad=eqs.largest_snap_rad,
         residuals=residuals,
     )
