@@ -40,10 +40,7 @@ class NumericEquations:
 
     def force_torques(self, x: ArrayLike, force_world: ArrayLike) -> Array:
         """Efforts that hold a tip force ``force_world`` [N], world axes."""
-        x = np.asarray(x, dtype=float)
-        load = np.broadcast_to(np.asarray(force_world, dtype=float), (*x.shape[:-1], 3))
-        parts = self._force(*np.moveaxis(x, -1, 0), *np.moveaxis(load, -1, 0))
-        return _stack(parts, x.shape[:-1])
+        return _under_load(self._force, x, force_world)
 
     def moment_torques(self, x: ArrayLike, moment_world: ArrayLike) -> Array:
         """Efforts that hold a tip moment ``moment_world`` [N·m], world axes.
@@ -55,10 +52,7 @@ class NumericEquations:
         """
         if self._moment is None:
             raise ValueError("derive with equations(arm, moment=True) to get moment efforts")
-        x = np.asarray(x, dtype=float)
-        load = np.broadcast_to(np.asarray(moment_world, dtype=float), (*x.shape[:-1], 3))
-        parts = self._moment(*np.moveaxis(x, -1, 0), *np.moveaxis(load, -1, 0))
-        return _stack(parts, x.shape[:-1])
+        return _under_load(self._moment, x, moment_world)
 
 
 def lambdified(
@@ -77,6 +71,13 @@ def lambdified(
 
     moment_fn = fn(*moment) if moment is not None else None
     return NumericEquations(len(q), fn(gravity, ()), fn(*force), moment_fn)
+
+
+def _under_load(function: Callable[..., list], x: ArrayLike, load: ArrayLike) -> Array:
+    """``function`` of the coordinates ``x`` and a world vector ``load``, one or per row."""
+    x = np.asarray(x, dtype=float)
+    loads = np.broadcast_to(np.asarray(load, dtype=float), (*x.shape[:-1], 3))
+    return _stack(function(*np.moveaxis(x, -1, 0), *np.moveaxis(loads, -1, 0)), x.shape[:-1])
 
 
 def _stack(parts: list, batch: tuple[int, ...]) -> Array:
