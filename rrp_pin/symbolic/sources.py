@@ -151,7 +151,8 @@ def _robot(robot: Robot, snap_tol_rad: float | None) -> Source:
         tip = tree.joints[tip].child
     offset = None
     if robot.spec.tip_offset is not None:
-        offset = sympy.Matrix([sympy.Rational(repr(float(c))) for c in robot.spec.tip_offset])
+        text = " ".join(repr(float(c)) for c in robot.spec.tip_offset)
+        offset = sympy.Matrix(numbers.numbers(text, "[robot] tip_offset"))
     return Source(
         robot.full_model.name or robot.spec.name,
         tree,
