@@ -152,17 +152,10 @@ class ExactTree:
 def _origin(element: ET.Element | None, numbers: ExactNumbers, where: str) -> Pose:
     import sympy
 
-    xyz = (
-        numbers.numbers(element.get("xyz", "0 0 0"), where + " origin xyz")
-        if (element is not None)
-        else [0, 0, 0]
-    )
-    rpy = (
-        numbers.angles(element.get("rpy", "0 0 0"), where + " origin rpy")
-        if (element is not None)
-        else [0, 0, 0]
-    )
-    roll, pitch, yaw = rpy
+    if element is None:
+        return sympy.eye(3), sympy.zeros(3, 1)
+    xyz = numbers.numbers(element.get("xyz", "0 0 0"), where + " origin xyz")
+    roll, pitch, yaw = numbers.angles(element.get("rpy", "0 0 0"), where + " origin rpy")
     rot = sympy.rot_ccw_axis3(yaw) * sympy.rot_ccw_axis2(pitch) * sympy.rot_ccw_axis1(roll)
     return rot, sympy.Matrix(xyz)
 
@@ -214,11 +207,8 @@ def _link(element: ET.Element, numbers: ExactNumbers) -> ExactLink | None:
     name = element.get("name", "")
     where = f"link {name} inertial"
     origin = inertial.find("origin")
-    com = (
-        numbers.numbers(origin.get("xyz", "0 0 0"), where + " origin xyz")
-        if (origin is not None)
-        else [0, 0, 0]
-    )
+    text = origin.get("xyz", "0 0 0") if origin is not None else "0 0 0"
+    com = numbers.numbers(text, where + " origin xyz")
     return ExactLink(
         name, numbers.number(mass.get("value", "0"), where + " mass"), sympy.Matrix(com)
     )
