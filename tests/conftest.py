@@ -38,6 +38,12 @@ def seed_arm() -> rrp_pin.Arm:
 
 
 @pytest.fixture(scope="session")
+def seed_analysis() -> rrp_pin.Analysis:
+    """The seed case analysed (shared: an Analysis is frozen, its results computed once)."""
+    return rrp_pin.analyze()
+
+
+@pytest.fixture(scope="session")
 def offset_arm() -> rrp_pin.Arm:
     """An arm with a link 2 of 40 mm (report fig. 1.2a) and other dimensions than the seed's."""
     return rrp_pin.build_arm(d1=0.2, s3_max=0.3, a2=0.04, m1=2.0, m2=1.5, m3=4.0)

@@ -32,11 +32,6 @@ def _agrees(ours: float, printed: float, decimals: int) -> bool:
     return abs(ours - printed) <= 0.5 * 10.0**-decimals + 1e-9
 
 
-@pytest.fixture(scope="module")
-def seed_analysis() -> rrp_pin.Analysis:
-    return rrp_pin.analyze()
-
-
 def test_our_values_are_the_closed_forms(seed_analysis):
     """Our values are physics, not a fit: the report's equations with consistent signs."""
     q = seed_analysis.q

@@ -19,11 +19,6 @@ def _png(figure) -> bytes:
 
 
 @pytest.fixture(scope="module")
-def seed_analysis() -> rrp_pin.Analysis:
-    return rrp_pin.analyze()
-
-
-@pytest.fixture(scope="module")
 def no_force() -> rrp_pin.Analysis:
     """No tip force: the force figure's axes are flat (fixed limits), the next autoscaled."""
     return rrp_pin.analyze(rrp_pin.Case(force_world=(0.0, 0.0, 0.0), rate_hz=10.0))

@@ -40,11 +40,6 @@ def _lines(figure) -> dict[str, tuple[np.ndarray, np.ndarray, object]]:
 
 
 @pytest.fixture(scope="module")
-def seed_analysis() -> rrp_pin.Analysis:
-    return rrp_pin.analyze()
-
-
-@pytest.fixture(scope="module")
 def sideways_triangle() -> rrp_pin.Analysis:
     """Sideways gravity (so tau1 is loaded) and a move too short to reach v_max."""
     case = rrp_pin.Case(gravity_world=(2.0, 1.0, -9.81), end_m=(0.12, -0.004, 0.123), rate_hz=25.0)

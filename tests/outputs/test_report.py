@@ -34,11 +34,6 @@ def _section_tables(text: str, section: str) -> list[list[list[str]]]:
 
 
 @pytest.fixture(scope="module")
-def seed_analysis() -> rrp_pin.Analysis:
-    return rrp_pin.analyze()
-
-
-@pytest.fixture(scope="module")
 def seed_report(seed_analysis) -> str:
     return report_markdown(seed_analysis)
 

@@ -24,11 +24,6 @@ def _expected_errata(times: np.ndarray) -> dict[tuple[str, float], str]:
     return cells
 
 
-@pytest.fixture(scope="module")
-def seed_analysis() -> rrp_pin.Analysis:
-    return rrp_pin.analyze()
-
-
 def test_transcription_matches_the_seed_text():
     require(SEED_TEXT.exists(), f"the seed text beside the clone ({SEED_TEXT})")
     lines = [
