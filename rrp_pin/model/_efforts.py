@@ -7,10 +7,15 @@ coordinates (one angle [rad] or length [m] per driven joint, see
 force go through Pinocchio's threaded batch RNEA
 (:class:`rrp_pin.model.statics.BatchStatics`); fewer go through a plain loop, which is
 cheaper for them.
+
+Every method may be called from several threads at once on one robot: each call works on
+its own ``pinocchio.Data``, the model is never changed, and the batch evaluators (made once,
+under a lock) serialise their own pools.
 """
 
 from __future__ import annotations
 
+import threading
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -31,13 +36,15 @@ STANDARD_GRAVITY = (0.0, 0.0, -9.81)
 
 Array = NDArray[np.float64]
 
+_MAKING_BATCHES = threading.Lock()
+"""Held while a robot makes its batch evaluators, so that threads share one of each."""
+
 
 class Efforts:
-    """Mixin: needs ``model`` (``pinocchio.Model``), ``_data``, ``_tip_id`` and ``coordinates``."""
+    """Mixin: needs ``model`` (``pinocchio.Model``), ``_tip_id`` and ``coordinates``."""
 
     model: pinocchio.Model
     coordinates: JointCoordinates
-    _data: pinocchio.Data
     _tip_id: int
     _batch: statics.BatchStatics | None = None
     _batch_dynamics: dynamics.BatchDynamics | None = None
@@ -48,9 +55,20 @@ class Efforts:
         return self.coordinates.to_q(xs), single
 
     def _batch_statics(self) -> statics.BatchStatics:
-        if self._batch is None:
-            self._batch = statics.BatchStatics(self.model, self._tip_id)
-        return self._batch
+        with _MAKING_BATCHES:
+            if self._batch is None:
+                self._batch = statics.BatchStatics(self.model, self._tip_id)
+            return self._batch
+
+    def _batch_dynamics_of(self) -> dynamics.BatchDynamics:
+        with _MAKING_BATCHES:
+            if self._batch_dynamics is None:
+                self._batch_dynamics = dynamics.BatchDynamics(self.model)
+            return self._batch_dynamics
+
+    def _new_data(self) -> pinocchio.Data:
+        """A ``pinocchio.Data`` of this call's own: a shared one would race between threads."""
+        return self.model.createData()
 
     def fk(self, q: ArrayLike) -> Array:
         """Tip position [m], world frame, computed by Pinocchio: ``(3,)`` or ``(N, 3)``.
@@ -61,7 +79,7 @@ class Efforts:
             Joint values [rad or m], shape ``(n,)`` or ``(N, n)``.
         """
         qs, single = self._configurations(q)
-        out = statics.frame_positions(self.model, self._data, self._tip_id, qs)
+        out = statics.frame_positions(self.model, self._new_data(), self._tip_id, qs)
         return restore_shape(out, single)
 
     def gravity_torques(self, q: ArrayLike, gravity: ArrayLike = STANDARD_GRAVITY) -> Array:
@@ -79,7 +97,7 @@ class Efforts:
         if len(qs) >= statics.BATCH_MIN:
             out = self._batch_statics().gravity_torques(qs, g)
         else:
-            out = statics.gravity_torques(self.model, self._data, qs, g)
+            out = statics.gravity_torques(self.model, self._new_data(), qs, g)
         return restore_shape(out, single)
 
     def force_torques(self, q: ArrayLike, force: ArrayLike) -> Array:
@@ -99,7 +117,7 @@ class Efforts:
             out = self._batch_statics().force_torques(qs, as_vector("force", force))
         else:
             each = np.broadcast_to(as_batch("force", force)[0], (len(qs), 3))
-            out = statics.force_torques(self.model, self._data, self._tip_id, qs, each)
+            out = statics.force_torques(self.model, self._new_data(), self._tip_id, qs, each)
         return restore_shape(out, single)
 
     def moment_torques(self, q: ArrayLike, moment: ArrayLike) -> Array:
@@ -119,7 +137,7 @@ class Efforts:
         qs, single = self._configurations(q)
         self._per_configuration("moment", moment, len(qs))
         each = np.broadcast_to(as_batch("moment", moment)[0], (len(qs), 3))
-        out = statics.moment_torques(self.model, self._data, self._tip_id, qs, each)
+        out = statics.moment_torques(self.model, self._new_data(), self._tip_id, qs, each)
         return restore_shape(out, single)
 
     def inertial_torques(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Array:
@@ -138,9 +156,7 @@ class Efforts:
         if not qs.shape[0] == qds.shape[0] == qdds.shape[0]:
             raise InvalidValueError("qd, qdd", f"{len(qds)}, {len(qdds)} rows", f"{len(qs)} rows")
         if len(qs) >= statics.BATCH_MIN:
-            if self._batch_dynamics is None:
-                self._batch_dynamics = dynamics.BatchDynamics(self.model)
-            out = self._batch_dynamics.inertial_torques(qs, qds, qdds)
+            out = self._batch_dynamics_of().inertial_torques(qs, qds, qdds)
         else:
             out = dynamics.inertial_torques(self.model, qs, qds, qdds)
         return restore_shape(out, single)
@@ -155,7 +171,7 @@ class Efforts:
         """
         qs, single = self._configurations(q)
         qds = as_batch("qd", qd, self.coordinates.size)[0]
-        out = dynamics.tip_drift(self.model, self._data, self._tip_id, qs, qds)
+        out = dynamics.tip_drift(self.model, self._new_data(), self._tip_id, qs, qds)
         return restore_shape(out, single)
 
     @staticmethod
@@ -182,5 +198,5 @@ class Efforts:
             Shape ``(3, n)`` or ``(N, 3, n)``: ``dp/dq`` [m/rad, m/m].
         """
         qs, single = self._configurations(q)
-        jacobians = statics.tip_jacobians(self.model, self._data, self._tip_id, qs)
+        jacobians = statics.tip_jacobians(self.model, self._new_data(), self._tip_id, qs)
         return jacobians[0] if single else jacobians

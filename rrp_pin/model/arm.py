@@ -57,7 +57,6 @@ class Arm(Efforts):
     urdf: str
     model: pinocchio.Model = field(repr=False)
     coordinates: JointCoordinates = field(init=False, repr=False)
-    _data: pinocchio.Data = field(init=False, repr=False)
     _tip_id: int = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -67,7 +66,6 @@ class Arm(Efforts):
         if not self.model.existFrame(TIP_FRAME):
             raise ModelBuildError("URDF", f"no frame named {TIP_FRAME!r}")
         self.coordinates = JointCoordinates.of(self.model, "URDF")
-        self._data = self.model.createData()
         self._tip_id = self.model.getFrameId(TIP_FRAME)
 
     @property

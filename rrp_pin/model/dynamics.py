@@ -10,6 +10,7 @@ samples on, :class:`BatchDynamics` runs RNEA on every core with ``rneaInParallel
 
 from __future__ import annotations
 
+import threading
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -64,6 +65,9 @@ def tip_drift(
 class BatchDynamics:
     """``M(q) qdd + C(q, qd) qd`` of many samples at once, with ``pinocchio.rneaInParallel``.
 
+    One instance may be shared by threads: its model pool's datas are used by one call at
+    a time, under the instance's lock.
+
     Parameters
     ----------
     model
@@ -76,6 +80,7 @@ class BatchDynamics:
         import pinocchio as pin
 
         self.threads = threads or worker_threads()
+        self._lock = threading.Lock()
         self._pool = pin.ModelPool(_without_gravity(model), self.threads)
 
     def inertial_torques(self, qs: Array, qds: Array, qdds: Array) -> Array:
@@ -83,5 +88,6 @@ class BatchDynamics:
         import pinocchio as pin
 
         columns = [np.asfortranarray(np.asarray(x, dtype=float).T) for x in (qs, qds, qdds)]
-        out = pin.rneaInParallel(self.threads, self._pool, *columns)
+        with self._lock:
+            out = pin.rneaInParallel(self.threads, self._pool, *columns)
         return np.asarray(out).T.reshape(len(qs), -1)

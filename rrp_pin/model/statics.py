@@ -10,6 +10,7 @@ the velocity of the point at the world origin instead). Batches are ``(N, nq)`` 
 from __future__ import annotations
 
 import os
+import threading
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -41,18 +42,19 @@ def gravity_torques(
 ) -> Array:
     """Holding efforts against gravity [N·m or N], one row per configuration.
 
-    ``model.gravity`` is set to ``gravity_world`` [m/s^2] for the call and restored after.
+    ``model`` is left as it is (other threads may be using it): under a ``gravity_world``
+    [m/s^2] other than ``model.gravity`` the efforts come from a private copy of the model.
+    ``data`` must be the caller's own (``model.createData()``).
     """
     import pinocchio as pin
 
-    saved = model.gravity.copy()
-    model.gravity = pin.Motion(np.asarray(gravity_world, dtype=float), np.zeros(3))
-    try:
-        return np.array([pin.computeGeneralizedGravity(model, data, q) for q in qs]).reshape(
-            len(qs), model.nv
-        )
-    finally:
-        model.gravity = saved
+    field = pin.Motion(np.asarray(gravity_world, dtype=float), np.zeros(3))
+    if not np.array_equal(model.gravity.vector, field.vector):
+        model = pin.Model(model)
+        model.gravity = field
+    return np.array([pin.computeGeneralizedGravity(model, data, q) for q in qs]).reshape(
+        len(qs), model.nv
+    )
 
 
 def frame_jacobians(
@@ -124,6 +126,9 @@ class BatchStatics:
     ``-J^T F``, the holding effort against ``F``. Each call runs on every core this process
     may use; results equal the one-configuration functions above to rounding (1e-12).
 
+    One instance may be shared by threads: its model pools (models and datas that each
+    call changes) are used by one call at a time, under the instance's lock.
+
     Parameters
     ----------
     model
@@ -138,6 +143,7 @@ class BatchStatics:
         import pinocchio as pin
 
         self.threads = threads or worker_threads()
+        self._lock = threading.Lock()
         self._gravity_pool = pin.ModelPool(model, self.threads)
         tip_model = pin.Model(model)
         for j in range(tip_model.njoints):
@@ -151,11 +157,13 @@ class BatchStatics:
     def _rest_rnea(self, pool: pinocchio.ModelPool, qs: Array, field: Array) -> Array:
         import pinocchio as pin
 
-        for i in range(pool.size()):
-            pool.getModel(i).gravity = pin.Motion(np.asarray(field, dtype=float), np.zeros(3))
         q = np.asfortranarray(qs.T)
         zero = np.zeros((pool.getModel(0).nv, len(qs)), order="F")
-        return pin.rneaInParallel(self.threads, pool, q, zero, zero).T.reshape(len(qs), -1)
+        with self._lock:
+            for i in range(pool.size()):
+                pool.getModel(i).gravity = pin.Motion(np.asarray(field, dtype=float), np.zeros(3))
+            out = pin.rneaInParallel(self.threads, pool, q, zero, zero)
+        return out.T.reshape(len(qs), -1)
 
     def gravity_torques(self, qs: Array, gravity_world: Array) -> Array:
         """``g(q)`` [N·m or N] for every row of ``qs`` under ``gravity_world`` [m/s^2]."""
