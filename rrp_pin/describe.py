@@ -84,8 +84,13 @@ def arm_text(analysis: Analysis) -> str:
 def case_line(analysis: Analysis) -> str:
     """The case in one line: arm, loads, path (or task) and profile."""
     case, task = analysis.case, analysis.task
+    moment = (
+        f"M = ({', '.join(f'{m:g}' for m in case.moment_world)}) N·m, "
+        if any(case.moment_world)
+        else ""
+    )
     loads = (
-        f"F = ({', '.join(f'{f:g}' for f in case.force_world)}) N, "
+        f"F = ({', '.join(f'{f:g}' for f in case.force_world)}) N, {moment}"
         f"g = ({', '.join(f'{g:g}' for g in case.gravity_world)}) m/s^2"
     )
     limits = f"v_max = {1e3 * case.v_max_mps:.4g} mm/s, a_max = {1e3 * case.a_max_mps2:.4g} mm/s^2"

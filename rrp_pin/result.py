@@ -129,6 +129,27 @@ class Analysis(SampleMotion):
         """Holding efforts against gravity and the tip force together [N·m or N]."""
         return self.gravity + self.force
 
+    @functools.cached_property
+    def moment(self) -> Array:
+        """Holding efforts against the case's tip moment, ``-J_w(q)^T M`` [N·m or N].
+
+        Part of :attr:`force` (the tip load is the wrench ``[F; M]``); zeros without a
+        moment.
+        """
+        if not any(self.case.moment_world):
+            return np.zeros_like(self.gravity)
+        return self.arm.moment_torques(self.q, self.case.moment_world).reshape(self.q.shape)
+
+    @property
+    def bias(self) -> Array:
+        """What the actuators spend before any tip force: ``g(q) - J_w(q)^T M`` [N·m or N].
+
+        The bias of every bound on a tip force (sizing's worst direction, the force
+        capability, the polytopes): the tip moment is held like gravity (a payload's
+        weight is in :attr:`gravity`).
+        """
+        return self.gravity + self.moment
+
     @property
     def path_s_m(self) -> Array:
         """Distance along the task's path at each sample [m], from its start."""
@@ -154,7 +175,7 @@ class Analysis(SampleMotion):
         """Force capability at every sample (:func:`rrp_pin.design.capacity.force_capacity`)."""
         return force_capacity(
             self.tip_jacobians,
-            self.gravity,
+            self.bias,
             self.inertial,
             self.sizing.effort_limits,
             np.array(self.case.force_world),
@@ -163,15 +184,13 @@ class Analysis(SampleMotion):
 
     @functools.cached_property
     def polytopes(self) -> list[ForcePolytope]:
-        """The force polytope (vertices, faces) at every sample, gravity as the bias."""
+        """The force polytope (vertices, faces) at every sample, :attr:`bias` as the bias."""
         return self.polytopes_at(range(len(self.t_s)))
 
     def polytopes_at(self, samples: Sequence[int]) -> list[ForcePolytope]:
         """The force polytopes of the given samples only (a long run's few key frames)."""
         rows = np.asarray(list(samples), dtype=np.int64)
-        return force_polytopes(
-            self.tip_jacobians[rows], self.gravity[rows], self.sizing.effort_limits
-        )
+        return force_polytopes(self.tip_jacobians[rows], self.bias[rows], self.sizing.effort_limits)
 
     @functools.cached_property
     def fine(self) -> Analysis | None:
@@ -197,7 +216,11 @@ class Analysis(SampleMotion):
             ),
             *effort_warnings(self.joint_names, self.t_s, self.sizing.utilisation),
             *self_holding_warnings(
-                self.joint_names, self.t_s, self.gravity, self.sizing.effort_limits
+                self.joint_names,
+                self.t_s,
+                self.bias,
+                self.sizing.effort_limits,
+                held="gravity and the tip moment" if any(self.case.moment_world) else "gravity",
             ),
             *self.quasi_static.warnings(),
         )

@@ -48,3 +48,9 @@ def test_peak_table_numbers_are_independent_maxima(analysis):
             assert unit == ("N" if joint == "s3" else "N·mm")
             assert float(value) == pytest.approx(scale * series[i], rel=5e-4, abs=1e-9)
             assert float(time) == pytest.approx(analysis.t_s[i], abs=5e-4)
+
+
+def test_the_case_line_names_a_tip_moment_only_when_there_is_one(analysis):
+    assert "N·m," not in case_line(analysis)
+    moment = rrp_pin.analyze(rrp_pin.Case(moment_world=(0.0, 0.0, -10.0)))
+    assert "F = (15, -20, 15) N, M = (0, 0, -10) N·m, g = (0, 0, -9.81) m/s^2" in case_line(moment)

@@ -1,8 +1,9 @@
 """Force capability: the largest tip force the actuators can hold, along F and in every direction.
 
 The tip forces ``F`` (on the arm, world axes) that the actuators can hold at a pose are
-``{F : |b - J^T F| <= L}`` joint by joint, with ``b`` the bias effort (gravity ``g(q)``;
-``g(q) + inertial`` for the motion's residual capability) and ``L`` the effort limits: a
+``{F : |b - J^T F| <= L}`` joint by joint, with ``b`` the bias effort (gravity and the
+case's tip moment, ``g(q) - J_w(q)^T M``; plus the inertial efforts for the motion's
+residual capability) and ``L`` the effort limits: a
 convex polytope, the intersection of the ``n`` slabs ``b_j - L_j <= J_j . F <= b_j + L_j``
 (``J_j`` the tip Jacobian's column ``j``, a vector of force space). Exact, no sampling of
 directions:
@@ -108,9 +109,10 @@ class Capacity:
     along_force, along_force_joint
         Largest force along ``direction`` [N], and its limiting joint (-1: none).
     every_direction, every_direction_joint
-        Largest force held in every direction [N], gravity as the bias, and its joint.
+        Largest force held in every direction [N], gravity and the tip moment as the
+        bias, and its joint.
     residual, residual_joint
-        The same with gravity + the motion's inertial efforts as the bias [N].
+        The same with the motion's inertial efforts added to the bias [N].
     safety_factor
         ``along_force / |F|`` (NaN when the case's force is 0).
     """
@@ -127,7 +129,7 @@ class Capacity:
 
 def force_capacity(
     jacobians: Array,
-    gravity: Array,
+    bias: Array,
     inertial: Array,
     limits: Array,
     force_world: Array,
@@ -139,8 +141,11 @@ def force_capacity(
     ----------
     jacobians
         Tip linear Jacobians ``(N, 3, n)``.
-    gravity, inertial
-        Holding efforts against gravity and the motion's inertial efforts, ``(N, n)``.
+    bias
+        What the actuators spend before any tip force, ``(N, n)`` [N·m or N]: the holding
+        efforts against gravity and the case's tip moment, ``g(q) - J_w(q)^T M``.
+    inertial
+        The motion's inertial efforts, ``(N, n)`` [N·m or N].
     limits
         Effort limits ``(n,)``; ``inf`` for none.
     force_world
@@ -152,9 +157,9 @@ def force_capacity(
     size = float(np.linalg.norm(force))
     pull = np.asarray(gravity_world, dtype=float)
     direction = force / size if size > 0 else pull / max(float(np.linalg.norm(pull)), 1e-300)
-    along, along_joint = capacity_along(jacobians, gravity, limits, direction)
-    every, every_joint = capacity_every_direction(jacobians, gravity, limits)
-    residual, residual_joint = capacity_every_direction(jacobians, gravity + inertial, limits)
+    along, along_joint = capacity_along(jacobians, bias, limits, direction)
+    every, every_joint = capacity_every_direction(jacobians, bias, limits)
+    residual, residual_joint = capacity_every_direction(jacobians, bias + inertial, limits)
     safety = along / size if size > 0 else np.full(len(along), np.nan)
     return Capacity(
         direction, along, along_joint, every, every_joint, residual, residual_joint, safety

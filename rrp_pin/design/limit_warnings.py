@@ -87,9 +87,14 @@ def effort_warnings(joint_names: Sequence[str], t_s: Array, utilisation: Array) 
 
 
 def self_holding_warnings(
-    joint_names: Sequence[str], t_s: Array, gravity: Array, effort_limits: Array
+    joint_names: Sequence[str],
+    t_s: Array,
+    bias: Array,
+    effort_limits: Array,
+    *,
+    held: str = "gravity",
 ) -> tuple[str, ...]:
-    """One line per joint that gravity alone loads past its effort limit.
+    """One line per joint that the bias alone (gravity, the tip moment) loads past its limit.
 
     The arm cannot hold itself there: no tip force can be held, the capability is 0.
 
@@ -99,20 +104,23 @@ def self_holding_warnings(
         The joints.
     t_s
         Sample times [s].
-    gravity
-        Holding efforts against gravity [N·m or N], ``(N, n)``.
+    bias
+        Holding efforts before any tip force [N·m or N], ``(N, n)``: against gravity and
+        the tip moment.
     effort_limits
         Effort limit of each joint (``inf``: none).
+    held
+        What the bias holds, in words (``"gravity"``, ``"gravity and the tip moment"``).
     """
     out = []
     for j, name in enumerate(joint_names):
         limit = float(effort_limits[j])
-        over = np.abs(gravity[:, j]) > limit
+        over = np.abs(bias[:, j]) > limit
         if np.isfinite(limit) and np.any(over):
-            i = int(np.argmax(np.abs(gravity[:, j])))
+            i = int(np.argmax(np.abs(bias[:, j])))
             out.append(
-                f"joint {name} cannot hold the arm itself: gravity alone needs "
-                f"{100 * abs(gravity[i, j]) / limit:.0f} % of its effort limit (at t = "
+                f"joint {name} cannot hold the arm itself: {held} alone needs "
+                f"{100 * abs(bias[i, j]) / limit:.0f} % of its effort limit (at t = "
                 f"{t_s[i]:.4g} s), so no tip force can be held there (capability 0)"
             )
     return tuple(out)

@@ -1,11 +1,13 @@
 """Actuator sizing along the path: utilisation, the worst tip-force direction, payload capacity.
 
-For joint ``i`` with effort limit ``L_i`` and holding effort ``tau_i = g_i - J_i . F``
-(``J_i`` the column of the tip's linear Jacobian):
+For joint ``i`` with effort limit ``L_i`` and holding effort ``tau_i = b_i - J_i . F``
+(``J_i`` the column of the tip's linear Jacobian, ``b_i`` the bias: gravity and the tip
+moment, ``g_i - J_w,i . M``):
 
 - utilisation ``|tau_i| / L_i``; the limiting joint is the one with the largest;
-- worst direction: over every force of the same magnitude ``|F|`` the largest is
-  ``|g_i| + |F| |J_i|`` (Cauchy-Schwarz, reached by ``F`` along ``-sign(g_i) J_i``);
+- worst direction: over every force of the same magnitude ``|F|`` (the moment as given)
+  the largest is ``|b_i| + |F| |J_i|`` (Cauchy-Schwarz, reached by ``F`` along
+  ``-sign(b_i) J_i``);
 - payload capacity: a mass ``m`` at the tip adds ``m c_i`` with ``c_i = -J_i . g`` (the
   weight ``m g`` as a tip force); the largest ``m >= 0`` with every ``|tau_i + m c_i| <= L_i``.
 
@@ -34,8 +36,9 @@ class Loaded(Protocol):
     ----------
     joint_names
         Joint names, in column order.
-    q, gravity, total
-        Joint values [rad or m] and holding efforts [N·m or N], shape ``(N, n)``.
+    q, bias, total
+        Joint values [rad or m] and holding efforts [N·m or N], shape ``(N, n)``: before
+        any tip force (gravity and the tip moment), and with it.
     arm
         Has ``model`` (``pinocchio.Model``, for ``effortLimit``).
     case
@@ -44,9 +47,12 @@ class Loaded(Protocol):
 
     joint_names: tuple[str, ...]
     q: Array
-    gravity: Array
     arm: Any
     case: Any
+
+    @property
+    def bias(self) -> Array:
+        """Holding efforts against gravity and the tip moment [N·m or N]."""
 
     @property
     def total(self) -> Array:
@@ -144,7 +150,7 @@ def size_actuators(analysis: Loaded) -> Sizing:
     total = analysis.total
     force = float(np.linalg.norm(analysis.case.force_world))
     reach = np.linalg.norm(jacobians, axis=1)  # |J_i| per sample and joint
-    worst = np.abs(analysis.gravity) + force * reach
+    worst = np.abs(analysis.bias) + force * reach
     per_kg = -np.einsum("nki,k->ni", jacobians, np.asarray(analysis.case.gravity_world))
     with np.errstate(divide="ignore", invalid="ignore"):
         room = np.where(per_kg > 0, limits - total, limits + total)  # how far to the limit

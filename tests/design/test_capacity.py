@@ -1,10 +1,13 @@
-"""Force capability against ray casts: feasibility checked joint by joint, no formula shared."""
+"""Force capability against ray casts: feasibility checked joint by joint, no formula shared.
+
+The tip moment's efforts come from virtual work on yourdfpy's forward kinematics.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-from independent import random_configurations
+from independent import load_urdf, random_configurations, rotation_vector, tip_rotation
 
 import rrp_pin
 from rrp_pin.design.capacity import capacity_along, capacity_every_direction
@@ -151,3 +154,91 @@ def test_the_capacity_columns_match_ray_casts_along_the_path(case, rng):
             exact = table[column][i]
             assert np.min(rays) >= exact * (1 - 1e-9)
             assert np.min(rays) <= exact * (1 + 2e-2)  # 4000 directions: within 2 %
+
+
+def _moment_efforts(reference, q: np.ndarray, moment: np.ndarray, frame: str) -> np.ndarray:
+    """``-J_w^T M`` by virtual work: ``tau . dq + M . dtheta = 0`` for the tip link's turn.
+
+    The turn of each joint's small step comes from yourdfpy's forward kinematics (central
+    differences), not from Pinocchio's Jacobian.
+    """
+    h, out = 1e-6, np.zeros(len(q))
+    for i in range(len(q)):
+        dq = np.zeros(len(q))
+        dq[i] = h
+        turn = rotation_vector(
+            tip_rotation(reference, q - dq, frame), tip_rotation(reference, q + dq, frame)
+        )
+        out[i] = -moment @ turn / (2 * h)
+    return out
+
+
+def _moment_case(name: str) -> rrp_pin.Analysis:
+    if name == "seed":
+        return rrp_pin.analyze(rrp_pin.Case(moment_world=(0.0, 0.0, -10.0)))
+    spec = rrp_pin.RobotSpec(example_robot_data="kinova")
+    robot = rrp_pin.load_robot(spec)
+    end = tuple(np.add(robot.fk(robot.q_start), [-0.1, 0.1, -0.05]))
+    case = rrp_pin.Case(
+        arm=spec, force_world=(0.0, 0.0, -20.0), moment_world=(0.4, -0.3, 0.5), end_m=end
+    )
+    return rrp_pin.analyze(case, robot)
+
+
+@pytest.mark.parametrize("name", ["seed", "kinova"])
+def test_a_tip_moment_is_in_the_bias_of_every_capacity_and_bound(name, rng):
+    """Issue 23: a tip moment stopped the run (the worst direction left it out)."""
+    analysis = _moment_case(name)
+    analysis.check()  # the worst direction is never below the actual utilisation
+    reference = load_urdf(analysis.arm.urdf)
+    frame = analysis.arm.tip_frame if name == "kinova" else "tip"
+    moment = np.array(analysis.case.moment_world)
+    force = np.array(analysis.case.force_world)
+    limits = analysis.sizing.effort_limits
+    jacobians = analysis.arm.tip_jacobian(analysis.q).reshape(len(analysis.q), 3, -1)
+    table = dict(analysis.columns())
+    directions = rng.normal(size=(4000, 3))
+    directions /= np.linalg.norm(directions, axis=1)[:, None]
+    u = force / np.linalg.norm(force)
+    rows = range(0, len(analysis.t_s), max(1, len(analysis.t_s) // 6))
+    assert len(rows) >= 6
+    without = []  # the capacities with gravity alone as the bias: what the bug gave
+    for i in rows:
+        jac = jacobians[i]
+        bias = analysis.gravity[i] + _moment_efforts(reference, analysis.q[i], moment, frame)
+        np.testing.assert_allclose(analysis.bias[i], bias, atol=1e-6)
+        # the moment is held: the table's totals are the bias less J^T F
+        np.testing.assert_allclose(analysis.total[i], bias - jac.T @ force, atol=1e-6)
+        along = _bisect(jac, bias, limits, u[None])[0]
+        assert table["capacity_along_force_N"][i] == pytest.approx(along, rel=1e-6, abs=1e-6)
+        for column, b in (
+            ("capacity_min_N", bias),
+            ("residual_capacity_min_N", bias + analysis.inertial[i]),
+        ):
+            rays = _bisect(jac, b, limits, directions)
+            exact = table[column][i]
+            assert np.min(rays) >= exact * (1 - 1e-6)
+            assert np.min(rays) <= exact * (1 + 2e-2)  # 4000 directions: within 2 %
+        without.append(_bisect(jac, analysis.gravity[i], limits, u[None])[0])
+        # worst direction: the largest |b_j - J_j . F| over every F of the same size, by
+        # brute force over the 4000 directions (never above the formula, within 1 %)
+        efforts = np.abs(bias[None] - np.linalg.norm(force) * directions @ jac)
+        worst = analysis.sizing.worst_utilisation[i] * limits
+        assert np.all(np.max(efforts, axis=0) <= worst * (1 + 1e-9))
+        np.testing.assert_allclose(np.max(efforts, axis=0), worst, rtol=1e-2)
+    # the moment matters here: gravity alone would give other capacities along F
+    gap = np.subtract(without, table["capacity_along_force_N"][list(rows)])
+    assert np.max(np.abs(gap)) > 0.1  # N; the bisection is good to 1e-11 N
+
+
+def test_a_moment_over_a_limit_leaves_no_capability_and_says_so():
+    # theta1 turns about the world z axis: a moment -25 N·m about z takes 25 N·m of its 20
+    analysis = rrp_pin.analyze(rrp_pin.Case(moment_world=(0.0, 0.0, -25.0)))
+    np.testing.assert_allclose(analysis.bias[:, 0], 25.0, rtol=1e-12)
+    assert np.all(analysis.capacity.every_direction == 0.0)
+    assert np.all(analysis.capacity.along_force == 0.0)
+    assert set(analysis.capacity.every_direction_joint) == {0}
+    (line,) = [w for w in analysis.warnings if "cannot hold the arm itself" in w]
+    assert line.startswith(
+        "joint theta1 cannot hold the arm itself: gravity and the tip moment alone needs 125 %"
+    )
