@@ -15,6 +15,7 @@ __all__ = [
     "InvalidValueError",
     "MissingExtraError",
     "ModelBuildError",
+    "ModelLimitError",
     "RRPError",
     "RenderError",
     "ResultCheckError",
@@ -189,6 +190,46 @@ class ModelBuildError(RRPError):
         self.source = source
         self.reason = " ".join(reason.split())  # xacro's messages span lines
         super().__init__(f"cannot build a model from {source}: {self.reason}")
+
+
+class ModelLimitError(ModelBuildError):
+    """A robot description is past one of rrp-pin's limits: a number, the file, the tree.
+
+    Parameters
+    ----------
+    source
+        The description file.
+    what
+        What is too large, e.g. ``"link arm: mass value='1e308'"`` or ``"the chain to link l9"``.
+    value
+        Its value, in ``unit``.
+    limit
+        The largest value accepted, in ``unit``.
+    unit
+        The unit of both (``""`` for a count).
+    signed
+        Whether the limit bounds a magnitude (the message then says ``±``).
+    """
+
+    def __init__(
+        self,
+        source: str,
+        what: str,
+        value: float,
+        limit: float,
+        unit: str = "",
+        *,
+        signed: bool = False,
+    ) -> None:
+        self.what = what
+        self.value = value
+        self.limit = limit
+        self.unit = unit
+        unit_text = f" {unit}" if unit else ""
+        bound = f"{'±' if signed else ''}{limit:g}{unit_text}"
+        super().__init__(
+            source, f"{what} is {value:g}{unit_text}, beyond the {bound} rrp-pin accepts"
+        )
 
 
 class ResultCheckError(RRPError):
