@@ -151,14 +151,22 @@ def peak_table(analysis: Analysis) -> list[str]:
 
 
 def verdict_line(analysis: Analysis) -> str:
-    """The quasi-static verdict in one line: the largest inertial share, the 1 % speed-up."""
+    """The quasi-static verdict in one line: the largest inertial share, the 1 % speed-up.
+
+    Joints holding under 1 % of their effort limit are left out, as in ``summary.json``
+    (:func:`rrp_pin.design.quasi_static.quasi_static`), and named.
+    """
     verdict = analysis.quasi_static
     shares = [
         (share, name)
         for name, share in zip(analysis.joint_names, verdict.share, strict=True)
         if math.isfinite(share)
     ]
+    light = verdict.lightly_loaded
+    left_out = f"; left out, under 1 % of their effort limit: {', '.join(light)}" if light else ""
     if not shares:
+        if light:
+            return f"Dynamics: no joint holds 1 % of its effort limit or more ({', '.join(light)})"
         return "Dynamics: no joint carries a holding effort"
     share, name = max(shares)
     k = verdict.speedup_1pct
@@ -170,7 +178,7 @@ def verdict_line(analysis: Analysis) -> str:
         faster = f"; under 1 % only at {k:.3g}x the speed or slower"
     return (
         f"Dynamics: the inertial efforts reach {100 * share:.2f} % of the holding ones "
-        f"({name}){faster}"
+        f"({name}){faster}{left_out}"
     )
 
 

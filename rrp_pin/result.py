@@ -167,8 +167,11 @@ class Analysis(SampleMotion):
 
     @functools.cached_property
     def quasi_static(self) -> QuasiStatic:
-        """How far the quasi-static table is off (:func:`rrp_pin.design.quasi_static`)."""
-        return quasi_static(self.joint_names, self.total, self.inertial)
+        """How far the quasi-static table is off (:func:`rrp_pin.design.quasi_static`).
+
+        Joints holding under 1 % of their effort limit (:attr:`sizing`'s) are left out.
+        """
+        return quasi_static(self.joint_names, self.total, self.inertial, self.sizing.effort_limits)
 
     @functools.cached_property
     def capacity(self) -> Capacity:
