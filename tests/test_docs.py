@@ -2,15 +2,22 @@
 
 from __future__ import annotations
 
+import ast
 import dataclasses
 import importlib
+import importlib.metadata
+import importlib.util
+import json
 import re
+import sys
+import tomllib
 import types
 import xml.dom.minidom
 from pathlib import Path
 
 import nbclient
 import nbformat
+import numpy as np
 import pytest
 
 import rrp_pin
@@ -155,3 +162,277 @@ def test_the_notebook_is_committed_without_outputs_and_runs():
     text = "".join(o.get("text", "") for o in outputs)
     assert "27 samples; T = 2.38 s" in text
     assert "m3 = 6 kg: peak gravity τ2 3678.8 N·mm" in text
+
+
+# --- The newcomer's path against a real run: the README's lists, numbers and names ---------
+
+README = ROOT / "README.md"
+PAGES = sorted([*DOCS.glob("*.md"), README])
+
+
+def _section(text: str, heading: str) -> str:
+    """The body of the ``## heading`` section of a markdown page, up to the next ``## ``."""
+    start = text.index(f"\n## {heading}\n") + len(heading) + 5
+    end = text.find("\n## ", start)
+    return text[start : end if end >= 0 else None]
+
+
+def _list_item(section: str, first_words: str) -> str:
+    """The top-level list item of ``section`` that starts with ``- first_words``."""
+    lines = section.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith(f"- {first_words}"))
+    end = next((i for i in range(start + 1, len(lines)) if lines[i][:1] not in ("", " ")), None)
+    return "\n".join(lines[start:end])
+
+
+def _readme_columns(text: str) -> list[str]:
+    """The ``reactions.csv`` columns of the README's quick start (its indented block)."""
+    item = _list_item(_section(text, "Quick start"), "`reactions.csv`")
+    block = [line for line in item.splitlines() if line.startswith(" " * 6)]
+    return [name.strip() for name in ",".join(block).split(",") if name.strip()]
+
+
+def _readme_figures(text: str) -> dict[str, str]:
+    """Figure key -> file name, from the quick start's list of the figures."""
+    item = _list_item(_section(text, "Quick start"), "Seven figures")
+    pairs = re.findall(r'^\s+- `(\w+\.png)` \(`"(\w+)"`\)', item, flags=re.MULTILINE)
+    return {key: file for file, key in pairs}
+
+
+def _figure_key_comments(code: str) -> list[list[str]]:
+    """The keys named by the comment of each ``make_figures(`` line and the comments after."""
+    lines, out = code.splitlines(), []
+    for i, line in enumerate(lines):
+        if "make_figures(" in line and "#" in line:
+            comment = [line.split("#", 1)[1]]
+            for after in lines[i + 1 :]:
+                if not after.lstrip().startswith("#"):
+                    break
+                comment.append(after)
+            out.append(re.findall(r'"(\w+)"', " ".join(comment)))
+    return out
+
+
+def _notebook_code() -> str:
+    notebook = nbformat.read(DOCS / "quickstart.ipynb", as_version=4)
+    return "\n".join(c.source for c in notebook.cells if c.cell_type == "code")
+
+
+@pytest.fixture(scope="module")
+def seed_figure_keys(seed_analysis: rrp_pin.Analysis) -> list[str]:
+    """The keys of ``make_figures`` on the seed case, in order."""
+    import matplotlib.pyplot as plt
+
+    figures = rrp_pin.make_figures(seed_analysis)
+    for figure in figures.values():
+        plt.close(figure)
+    return list(figures)
+
+
+def test_the_readme_lists_every_column_of_the_seed_run(seed_out):
+    header = (seed_out / "reactions.csv").read_text(encoding="utf-8").splitlines()[0]
+    assert _readme_columns(README.read_text(encoding="utf-8")) == header.split(",")
+
+
+def test_the_readme_lists_every_figure_the_run_writes(seed_out, seed_figure_keys):
+    from rrp_pin.outputs.plots import PLOT_FILES
+
+    documented = _readme_figures(README.read_text(encoding="utf-8"))
+    assert list(documented) == seed_figure_keys
+    assert sorted(documented.values()) == sorted(p.name for p in seed_out.glob("*.png"))
+    assert documented == {key: PLOT_FILES[key] for key in seed_figure_keys}
+    count = re.search(r"^- (\w+) figures", _section(README.read_text(), "Quick start"), re.M)
+    words = ["Four", "Five", "Six", "Seven", "Eight", "Nine", "Ten", "Eleven", "Twelve"]
+    assert count is not None
+    assert words.index(count[1]) + 4 == len(seed_figure_keys)
+
+
+@pytest.mark.parametrize("where", ["README.md", "docs/*.md", "docs/quickstart.ipynb"])
+def test_every_make_figures_comment_names_every_figure(where, seed_figure_keys):
+    if where.endswith(".ipynb"):
+        code = _notebook_code()
+    else:
+        code = "\n".join(p.read_text(encoding="utf-8") for p in sorted(ROOT.glob(where)))
+    for keys in _figure_key_comments(code):
+        assert keys == seed_figure_keys
+
+
+def test_the_readme_names_every_file_of_the_seed_run_and_every_summary_key(seed_out):
+    quick_start = _section(README.read_text(encoding="utf-8"), "Quick start")
+    named = set(re.findall(r"`([\w.]+\.\w+)`", quick_start))
+    written = {p.name for p in seed_out.iterdir()} | {"scene.png"}  # the run had no still
+    assert written - named == set()
+    summary = json.loads((seed_out / "summary.json").read_text(encoding="utf-8"))
+    item = _list_item(quick_start, "`summary.json`")
+    assert [k for k in re.findall(r"`(\w+)`", item) if k in summary] == list(summary)
+
+
+def _readme_toml() -> str:
+    text = README.read_text(encoding="utf-8")
+    after = text[text.index("Every key is optional") :]
+    return re.search(r"```toml\n(.*?)```", after, flags=re.DOTALL)[1]
+
+
+def test_the_readmes_explicit_config_is_exactly_the_seed_case(seed_analysis):
+    from rrp_pin.config import parse_config
+
+    case = parse_config(tomllib.loads(_readme_toml()), "README.md")
+    seed = rrp_pin.seed_case()
+    start, end = seed.task().points_m
+    assert case == dataclasses.replace(seed, start_m=tuple(start), end_m=tuple(end))
+    np.testing.assert_array_equal(case.task().points_m, seed.task().points_m)
+    mine = rrp_pin.analyze(case)
+    for (name, values), (seed_name, seed_values) in zip(
+        mine.columns(), seed_analysis.columns(), strict=True
+    ):
+        assert name == seed_name
+        np.testing.assert_array_equal(values, seed_values, err_msg=name)
+
+
+def test_the_readmes_quasi_static_figures_are_a_runs(seed_analysis):
+    text = " ".join(README.read_text(encoding="utf-8").split())
+    match = re.search(
+        r"\(the seed case: `(\w+)` at ([\d.]+) %, 1 % at ([\d.]+)x the speed; the UR5 "
+        r"example: `(\w+)` at ([\d.]+) %, (.+?) loaded only by the motion\)",
+        text,
+    )
+    assert match is not None
+    seed = seed_analysis.quasi_static
+    ur5 = rrp_pin.analyze(DOCS / "examples" / "ur5.toml").quasi_static
+    for (joint, percent), qs in ((match.group(1, 2), seed), (match.group(4, 5), ur5)):
+        worst = int(np.nanargmax(qs.share))
+        assert joint == qs.joint_names[worst]
+        decimals = len(percent.partition(".")[2])
+        assert float(percent) == round(100 * qs.share[worst], decimals)
+    speedup = match[3]
+    assert float(speedup) == round(seed.speedup_1pct, len(speedup.partition(".")[2]))
+    assert re.findall(r"`(\w+)`", match[6]) == list(ur5.unloaded_but_moved)
+
+
+def test_the_quick_start_names_exactly_make_analyze_and_make_test():
+    for page in (README, DOCS / "index.md"):
+        text = page.read_text(encoding="utf-8")
+        heading = "Quick start" if page == README else "Start here"
+        commands = re.findall(r"^    (make \w+)", _section(text, heading), flags=re.MULTILINE)
+        assert commands == ["make analyze", "make test"], page.name
+
+
+def _dotted_names(text: str) -> set[str]:
+    return set(re.findall(r"\brrp_pin(?:\.\w+)+", text))
+
+
+def _resolve(dotted: str) -> object:
+    """The object a dotted name ``rrp_pin.a.b.C`` names (import the longest module prefix)."""
+    parts = dotted.split(".")
+    for cut in range(len(parts), 0, -1):
+        try:
+            target = importlib.import_module(".".join(parts[:cut]))
+        except ModuleNotFoundError:
+            continue
+        for attribute in parts[cut:]:
+            target = getattr(target, attribute)
+        return target
+    raise AssertionError(dotted)
+
+
+@pytest.mark.parametrize("page", [*PAGES, DOCS / "quickstart.ipynb"], ids=lambda p: p.name)
+def test_every_rrp_pin_name_in_the_docs_exists(page):
+    text = page.read_text(encoding="utf-8")
+    for dotted in sorted(_dotted_names(text)):
+        try:
+            _resolve(dotted)
+        except AttributeError:
+            pytest.fail(f"{page.name} names {dotted}, which does not exist")
+    # rrp_pin.X: X is exported (or a subpackage), not only reachable by chance
+    for name in re.findall(r"\brrp_pin\.(\w+)\b(?!\.)", text):
+        module = importlib.util.find_spec(f"rrp_pin.{name}") if name.islower() else None
+        assert name in rrp_pin.__all__ or module is not None, f"{page.name}: rrp_pin.{name}"
+
+
+def test_the_api_page_says_where_what_rrp_pin_does_not_export():
+    text = (DOCS / "api.md").read_text(encoding="utf-8")
+    prose = "\n".join(line for line in text.splitlines() if not line.startswith(("::: ", "    ")))
+    assert "Everything here is importable from `rrp_pin`" in prose
+    exported = [getattr(rrp_pin, name) for name in rrp_pin.__all__]
+    for path in re.findall(r"^::: (\S+)", text, flags=re.MULTILINE):
+        target = _resolve(path)
+        if isinstance(target, types.ModuleType) or any(target is e for e in exported):
+            continue
+        assert f"`{path}`" in prose, f"api.md renders {path}, not exported from rrp_pin"
+
+
+_REPO_PATH = re.compile(r"(?<![\w/.-])((?:rrp_pin|tests|scripts|urdf|docs|\.ci)/[\w./*-]*)")
+
+
+def _repo_paths(text: str) -> set[str]:
+    return {p.rstrip(".,;:") for p in _REPO_PATH.findall(text)}
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
+def test_every_repo_path_the_docs_name_exists(page):
+    package_dirs = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"][
+        "setuptools"
+    ]["package-dir"]
+    installed = {
+        name.replace(".", "/") + "/": folder + "/" for name, folder in package_dirs.items()
+    }
+    for path in sorted(_repo_paths(page.read_text(encoding="utf-8"))):
+        for package, folder in installed.items():  # rrp_pin/urdf/ is installed from urdf/
+            if path.startswith(package):
+                path = folder + path[len(package) :]
+        assert list(ROOT.glob(path)), f"{page.name} names {path}, which does not exist"
+
+
+def test_the_home_page_lists_every_page_of_the_site_in_order():
+    import yaml
+
+    nav = yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"))["nav"]
+    expected = [(t, f) for entry in nav for t, f in entry.items() if f != "index.md"]
+    pages = _section((DOCS / "index.md").read_text(encoding="utf-8"), "Pages")
+    assert re.findall(r"^- \[([^\]]+)\]\((\w[\w-]*\.md)\)", pages, flags=re.MULTILINE) == expected
+    readme = _section(README.read_text(encoding="utf-8"), "Documentation")
+    listed = set(re.findall(r"\]\(docs/([\w-]+\.md)\)", readme))
+    assert listed == {f for _, f in expected}
+
+
+def _requirement_name(requirement: str) -> str:
+    return re.match(r"[A-Za-z0-9._-]+", requirement)[0].lower().replace("_", "-")
+
+
+def _declared_dependencies() -> dict[str, str]:
+    """Each dependency of pyproject.toml -> "core" or "`<extra>` extra" (core wins)."""
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
+    out = {}
+    for extra, requirements in project["optional-dependencies"].items():
+        for requirement in requirements:
+            name = _requirement_name(requirement)
+            if name != project["name"]:
+                out.setdefault(name, f"`{extra}` extra")
+    for requirement in project["dependencies"]:
+        out[_requirement_name(requirement)] = "core"
+    return out
+
+
+def test_the_dependency_table_is_pyprojects():
+    documented = {}
+    for package, installed_by, what_for in _table_rows(README, "package"):
+        assert what_for, package
+        for name in re.findall(r"`([\w.-]+)(?:\[\w+\])?`", package):
+            documented[name.lower()] = installed_by
+    declared = _declared_dependencies()
+    assert documented == declared
+    assert declared["pandas"] == "core"  # the notebook and Analysis.to_dataframe need it
+
+
+def test_the_notebook_runs_on_what_make_analyze_installs():
+    """Every package the notebook imports is a core dependency (IPython comes with Jupyter)."""
+    distributions = importlib.metadata.packages_distributions()
+    core = {k for k, v in _declared_dependencies().items() if v == "core"}
+    for node in ast.walk(ast.parse(_notebook_code())):
+        if isinstance(node, ast.Import | ast.ImportFrom):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module]
+            for top in {name.split(".")[0] for name in names}:
+                if top in sys.stdlib_module_names or top in ("rrp_pin", "IPython"):
+                    continue
+                provided = {d.lower() for d in distributions.get(top, [top])}
+                assert provided & core, f"the notebook imports {top}, not a core dependency"
