@@ -436,3 +436,16 @@ def test_the_notebook_runs_on_what_make_analyze_installs():
                     continue
                 provided = {d.lower() for d in distributions.get(top, [top])}
                 assert provided & core, f"the notebook imports {top}, not a core dependency"
+
+
+def test_the_readmes_layout_names_every_module_of_the_package():
+    text = _section(README.read_text(encoding="utf-8"), "Layout")
+    block = "\n".join(line for line in text.splitlines() if line.startswith("    "))
+    package = Path(rrp_pin.__file__).parent
+    listed = {f"{name}.py" for name in re.findall(r"\b(\w+)\.py\b", block)}
+    assert listed == {p.name for p in package.glob("*.py")} - {"__init__.py"}
+    for folder, names in re.findall(r"^      (\w+)/ +(.*?):", block, re.MULTILINE | re.DOTALL):
+        modules = {p.stem for p in (package / folder).glob("*.py")} - {"__init__"}
+        assert set(re.split(r"[,\s]+", names.strip())) == modules, folder
+    folders = {p.name for p in package.iterdir() if p.is_dir() and p.name != "__pycache__"}
+    assert set(re.findall(r"^      (\w+)/", block, re.MULTILINE)) == folders
