@@ -10,7 +10,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from rrp_pin._markdown import table
+from rrp_pin._markdown import code, inert, table
+from rrp_pin._markdown import name as md_name
 from rrp_pin.schema import SCHEMA
 
 if TYPE_CHECKING:
@@ -59,7 +60,7 @@ def equations_section(eqs: EquationsText, level: int = 2) -> list[str]:
     rows = []
     for latex, name, slides in eqs.joints:
         kind = "prismatic joint [m]" if slides else "revolute joint [rad]"
-        rows.append((f"${latex}$", f"`{name}`, {kind}", ""))
+        rows.append((f"${latex}$", f"{code(name)}, {kind}", ""))
     for latex, name in eqs.parameters:
         meaning, unit = _MEANING.get(name, (name, ""))
         rows.append((f"${latex}$", meaning, f"{eqs.values[name]:g} {unit}"))
@@ -80,8 +81,8 @@ def equations_section(eqs: EquationsText, level: int = 2) -> list[str]:
 
 def equations_markdown(eqs: EquationsText) -> str:
     """The whole ``equations.md`` page."""
-    lines = [f"# Equations of the {eqs.name}", "", *equations_section(eqs, level=1)]
-    return "\n".join(lines).rstrip() + "\n"
+    lines = [f"# Equations of the {md_name(eqs.name)}", "", *equations_section(eqs, level=1)]
+    return inert("\n".join(lines).rstrip() + "\n")
 
 
 def _proof_lines(eqs: EquationsText) -> list[str]:
@@ -103,7 +104,7 @@ def _proof_lines(eqs: EquationsText) -> list[str]:
             "",
             f"{len(eqs.snaps)} angles of the URDF were read as multiples of π (the largest "
             f"change {eqs.largest_snap_rad:.2g} rad): "
-            + "; ".join(f"`{s}`" for s in eqs.snaps)
+            + "; ".join(code(str(s)) for s in eqs.snaps)
             + ".",
         ]
     return [*lines, ""]

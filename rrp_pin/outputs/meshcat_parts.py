@@ -6,6 +6,8 @@ only what the scene draws and how it moves.
 
 from __future__ import annotations
 
+import re
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -14,9 +16,40 @@ from numpy.typing import NDArray
 if TYPE_CHECKING:
     import pinocchio
 
-__all__ = ["link_masses", "material", "meshcat_visualizer_class", "pose", "y_to"]
+__all__ = [
+    "link_masses",
+    "material",
+    "meshcat_visualizer_class",
+    "node_names",
+    "pose",
+    "y_to",
+]
 
 Array = NDArray[np.float64]
+
+_NOT_IN_A_NODE = re.compile(r"[^A-Za-z0-9_.-]")
+
+
+def node_names(names: Sequence[str]) -> list[str]:
+    """Meshcat node names for URDF names: letters, digits, ``_ . -`` only, each unique.
+
+    meshcat's controls show a node's name as HTML, and ``/`` would nest it: every other
+    character becomes ``_``. Names made only of those characters stay as they are; a
+    changed name that another one has already gets ``_<k>`` after it.
+    """
+    taken = {name for name in names if _NOT_IN_A_NODE.search(name) is None and name}
+    out = []
+    for name in names:
+        if name in taken and _NOT_IN_A_NODE.search(name) is None:
+            out.append(name)
+            continue
+        node = _NOT_IN_A_NODE.sub("_", name) or "_"
+        unique, k = node, 1
+        while unique in taken:
+            unique, k = f"{node}_{k}", k + 1
+        taken.add(unique)
+        out.append(unique)
+    return out
 
 
 def y_to(direction: Array) -> Array:

@@ -13,8 +13,8 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from rrp_pin._markdown import fixed, table, vec
-from rrp_pin.describe import effort_decimals, effort_symbol, peak_values
+from rrp_pin._markdown import fixed, inert, name, table, vec
+from rrp_pin.describe import effort_decimals, effort_symbol, peak_values, when
 from rrp_pin.model.params import ArmParams
 from rrp_pin.outputs.equations_page import equations_section
 from rrp_pin.outputs.plots import PLOT_FILES
@@ -80,13 +80,13 @@ def _case_section(analysis: Analysis) -> list[str]:
         title = "Spherical RRP arm"
     else:
         rows = [
-            ("robot", arm.name, ""),
-            ("tip frame", analysis.arm.tip_frame, ""),  # type: ignore[union-attr]
+            ("robot", name(arm.name), ""),
+            ("tip frame", name(analysis.arm.tip_frame), ""),  # type: ignore[union-attr]
             ("tip offset in the tip frame", vec(arm.tip_offset or (0, 0, 0), 1e3), "mm"),
-            ("joints", ", ".join(analysis.joint_names), ""),
-            ("locked joints", ", ".join(arm.locked_joints) or "none", ""),
+            ("joints", ", ".join(map(name, analysis.joint_names)), ""),
+            ("locked joints", ", ".join(map(name, arm.locked_joints)) or "none", ""),
         ]
-        title = f"Robot {arm.name}, joints solved by damped least squares sample by sample"
+        title = f"Robot {name(arm.name)}, joints solved by damped least squares sample by sample"
     points = task.points_m
     rows += [
         ("tip force F (world axes, on the arm)", vec(case.force_world), "N"),
@@ -160,7 +160,7 @@ def _segments_section(analysis: Analysis) -> list[str]:
 def _warnings_section(analysis: Analysis) -> list[str]:
     if not analysis.warnings:
         return []
-    return ["## Warnings", "", *(f"- {w}" for w in analysis.warnings), ""]
+    return ["## Warnings", "", *(f"- {name(w)}" for w in analysis.warnings), ""]
 
 
 def _convention_section(analysis: Analysis) -> list[str]:
@@ -185,8 +185,8 @@ def _convention_section(analysis: Analysis) -> list[str]:
 def _peaks_section(analysis: Analysis) -> list[str]:
     rows = [
         [
-            f"{effort_symbol(joint)} ({values[0][1]})",
-            *(f"{fixed(v, effort_decimals(unit))} at {t:.3f} s" for v, unit, t in values),
+            f"{name(effort_symbol(joint))} ({values[0][1]})",
+            *(f"{fixed(v, effort_decimals(unit))} at {when(t)}" for v, unit, t in values),
         ]
         for joint, values in peak_values(analysis)
     ]
@@ -228,7 +228,7 @@ def _revolute_unit(analysis: Analysis) -> str:
 
 def _arm_name(analysis: Analysis) -> str:
     arm = analysis.case.arm
-    return "RRP arm" if isinstance(arm, ArmParams) else f"robot {arm.name}"
+    return "RRP arm" if isinstance(arm, ArmParams) else f"robot {name(arm.name)}"
 
 
 def _equations_section(eqs: EquationsText | None, files: ReportFiles) -> list[str]:
@@ -281,4 +281,4 @@ def report_markdown(
         *data_section(analysis),
         *seed_section(analysis, files.errata),
     ]
-    return "\n".join(lines).rstrip() + "\n"
+    return inert("\n".join(lines).rstrip() + "\n")

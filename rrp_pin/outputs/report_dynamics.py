@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from rrp_pin._markdown import fixed, table
+from rrp_pin._markdown import fixed, name, table
 from rrp_pin.describe import effort_decimals, effort_scale, effort_symbol
 from rrp_pin.result import Analysis
 
@@ -27,13 +27,13 @@ def dynamics_section(analysis: Analysis) -> list[str]:
     """Lines of the report's dynamics section."""
     verdict, motors = analysis.quasi_static, analysis.motors
     rows, motor_rows = [], []
-    for j, name in enumerate(analysis.joint_names):
+    for j, joint in enumerate(analysis.joint_names):
         scale, unit = effort_scale(analysis, j)
         decimals = effort_decimals(unit)
         speed_unit = "m/s" if analysis.prismatic[j] else "rad/s"
         rows.append(
             [
-                f"{effort_symbol(name)} ({unit})",
+                f"{name(effort_symbol(joint))} ({unit})",
                 fixed(scale * verdict.peak_total[j], decimals),
                 fixed(scale * verdict.peak_inertial[j], decimals),
                 _share(verdict.share[j]),
@@ -42,7 +42,7 @@ def dynamics_section(analysis: Analysis) -> list[str]:
         limit_share = motors.speed_share[j]
         motor_rows.append(
             [
-                f"{effort_symbol(name)} ({unit})",
+                f"{name(effort_symbol(joint))} ({unit})",
                 f"{motors.peak_speed[j]:.4g} {speed_unit}"
                 + ("" if not math.isfinite(limit_share) else f" ({100 * limit_share:.1f} %)"),
                 fixed(scale * motors.peak_effort[j], decimals),
@@ -96,7 +96,7 @@ def _newtons(value: float) -> str:
 def capacity_section(analysis: Analysis) -> list[str]:
     """Lines of the report's force capability section: the weakest point of the motion."""
     capacity, t = analysis.capacity, analysis.t_s
-    names = [*analysis.joint_names, "none"]
+    names = [*map(name, analysis.joint_names), "none"]
     rows = []
     for title, values, joints in (
         ("along the case's force", capacity.along_force, capacity.along_force_joint),

@@ -11,7 +11,7 @@ from collections.abc import Mapping
 import numpy as np
 from numpy.typing import NDArray
 
-from rrp_pin._markdown import fixed, table
+from rrp_pin._markdown import fixed, name, table
 from rrp_pin.describe import effort_decimals, effort_scale, effort_symbol
 from rrp_pin.outputs.seed_table import SEED_COLUMNS, compare_with_seed, is_seed_case
 from rrp_pin.result import PARTS, Analysis
@@ -30,8 +30,8 @@ _ERRATA_NAMES = {
 
 def _efforts_header(analysis: Analysis) -> list[str]:
     return [
-        f"{effort_symbol(name)} ({effort_scale(analysis, j)[1]})"
-        for j, name in enumerate(analysis.joint_names)
+        f"{name(effort_symbol(joint))} ({effort_scale(analysis, j)[1]})"
+        for j, joint in enumerate(analysis.joint_names)
     ]
 
 
@@ -70,8 +70,8 @@ def data_section(analysis: Analysis) -> list[str]:
         for i in rows
     ]
     joints = [
-        f"{name} ({'mm' if prismatic else 'deg'})"
-        for name, prismatic in zip(analysis.joint_names, analysis.prismatic, strict=True)
+        f"{name(joint)} ({'mm' if prismatic else 'deg'})"
+        for joint, prismatic in zip(analysis.joint_names, analysis.prismatic, strict=True)
     ]
     poses = []
     for i in rows:
@@ -123,7 +123,7 @@ def seed_section(analysis: Analysis, errata_link: str) -> list[str]:
     comparison = compare_with_seed(analysis)
     titles = {
         c.name: f"{'gravitational' if c.part == 'gravity' else 'external'} "
-        f"{effort_symbol(analysis.joint_names[c.joint])} ({'N·mm' if c.scale > 1 else 'N'})"
+        f"{name(effort_symbol(analysis.joint_names[c.joint]))} ({'N·mm' if c.scale > 1 else 'N'})"
         for c in SEED_COLUMNS
     }
     counts: Mapping[str, int] = {
@@ -158,11 +158,11 @@ def sizing_section(analysis: Analysis) -> list[str]:
     sizing = analysis.sizing
     t = analysis.t_s
     rows = []
-    for j, name in enumerate(analysis.joint_names):
+    for j, joint in enumerate(analysis.joint_names):
         scale, unit = effort_scale(analysis, j)
         limit = sizing.effort_limits[j]
         if not math.isfinite(limit):
-            rows.append([effort_symbol(name), "none", "no limit", "no limit"])
+            rows.append([name(effort_symbol(joint)), "none", "no limit", "no limit"])
             continue
         i, w = (
             int(np.argmax(sizing.utilisation[:, j])),
@@ -170,7 +170,7 @@ def sizing_section(analysis: Analysis) -> list[str]:
         )
         rows.append(
             [
-                f"{effort_symbol(name)}",
+                name(effort_symbol(joint)),
                 f"{fixed(scale * limit, 1)} {unit}",
                 f"{_percent(sizing.utilisation[i, j])} at {t[i]:.3f} s",
                 f"{_percent(sizing.worst_utilisation[w, j])} at {t[w]:.3f} s",
@@ -180,7 +180,7 @@ def sizing_section(analysis: Analysis) -> list[str]:
         limiting_line = "No joint has an effort limit: nothing limits the load."
     else:
         worst = int(np.nanargmin(sizing.margin))
-        limiting = analysis.joint_names[int(sizing.limiting_joint[worst])]
+        limiting = name(analysis.joint_names[int(sizing.limiting_joint[worst])])
         limiting_line = (
             f"Limiting joint: {limiting}, margin {_percent(sizing.margin[worst])} at "
             f"t = {t[worst]:.3f} s (1 - the largest utilisation)."
@@ -188,7 +188,7 @@ def sizing_section(analysis: Analysis) -> list[str]:
     k = int(np.argmin(sizing.payload_kg))
     payload = sizing.payload_kg[k]
     if math.isfinite(payload):
-        who = analysis.joint_names[int(sizing.payload_joint[k])]
+        who = name(analysis.joint_names[int(sizing.payload_joint[k])])
         capacity = f"{payload:.3g} kg at t = {t[k]:.3f} s, where {who} reaches its limit first"
     else:
         capacity = "unbounded: no joint with a limit carries a tip weight"

@@ -28,6 +28,7 @@ from rrp_pin.outputs.meshcat_parts import (
     link_masses,
     material,
     meshcat_visualizer_class,
+    node_names,
     pose,
     y_to,
 )
@@ -74,12 +75,19 @@ class _Scene:
         self.analysis, self.arm, self.viewer = analysis, arm, viewer
         self.data = arm.model.createData()
         visuals, self.notes = arm.visuals()
+        objects = visuals.geometryObjects
+        for item, node in zip(objects, node_names([o.name for o in objects]), strict=True):
+            item.name = node
         self.q = arm.coordinates.to_q(analysis.q)  # Pinocchio's configurations
         self.frames = key_frames(len(analysis.t_s))  # the samples the animation keys
         self.pinocchio_viz = MeshcatVisualizer(arm.model, None, visuals)
         self.pinocchio_viz.initViewer(viewer=viewer)
         self.pinocchio_viz.loadViewerModel(ROOT_NODE)
-        self.masses = link_masses(arm.model)
+        masses = link_masses(arm.model)
+        nodes = node_names([link for _, link, _ in masses])
+        self.masses = [
+            (joint, node, mass) for (joint, _, mass), node in zip(masses, nodes, strict=True)
+        ]
         self.points_m = self.extent_points()  # the camera frames these too
         longest = max(s.path.length_m for s in analysis.task.segments)
         self.size_m = max(longest, float(np.ptp(self.points_m, axis=0).max()))
