@@ -26,7 +26,7 @@ from rrp_pin.model._efforts import Efforts
 from rrp_pin.model.coordinates import JointCoordinates
 from rrp_pin.model.robot_source import mesh_dirs, resolve_example_robot
 from rrp_pin.model.robot_spec import RobotSpec
-from rrp_pin.model.urdf_check import chain_summary, check_urdf
+from rrp_pin.model.urdf_check import canonical_text, chain_summary, check_urdf, read_urdf
 from rrp_pin.model.visuals import visual_geometry
 
 if TYPE_CHECKING:
@@ -53,7 +53,8 @@ class Robot(Efforts):
     urdf_path
         Its file.
     package_dirs
-        Where ``package://`` mesh paths are looked up.
+        Where ``package://`` mesh paths are looked up, besides the package holding the
+        URDF; meshes are read only inside these and the URDF's folder.
     full_model
         The model of every joint of the URDF (mimic joints follow their leaders).
     model
@@ -130,9 +131,11 @@ class Robot(Efforts):
         return self.visuals()[0]
 
     def visuals(self) -> tuple[pinocchio.GeometryModel, tuple[str, ...]]:
-        """The visual geometry and a note for each mesh that could not be found.
+        """The visual geometry and a note for each mesh left out.
 
-        A mesh file that is not found is left out (its link is drawn without it).
+        A mesh file that is not found, or may not be read (outside the URDF's folder and
+        the package directories, too large: :mod:`rrp_pin.model.visuals`), is left out
+        (its link is drawn without it).
         """
         import pinocchio as pin
 
@@ -156,13 +159,10 @@ def _read(spec: RobotSpec) -> tuple[Path, str, list[Path], robot_start.Posture |
         if robot.srdf is not None and robot.posture is not None:
             posture = robot_start.Posture(robot.srdf, robot.posture)
     else:
+        # The URDF's own folder and package are looked in by the mesh lookup itself.
         path = Path(spec.urdf or "")
-        dirs += [path.resolve().parent, *path.resolve().parents, *mesh_dirs()]
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise ModelBuildError(str(path), str(error)) from None
-    return path, text, dirs, posture
+        dirs += mesh_dirs()
+    return path, read_urdf(path), dirs, posture
 
 
 def frame_id(model: pinocchio.Model, name: str) -> int:
@@ -238,9 +238,11 @@ def load_robot(spec: RobotSpec) -> Robot:
     Raises
     ------
     ModelBuildError
-        If the file cannot be read, is not valid XML, has a bad number (negative mass,
-        NaN origin, ...), or a joint rrp-pin does not handle (floating, planar); the
-        message names the element and, for urdfdom's own errors, its detail.
+        If the file cannot be read (or is not a regular file), is not valid XML or has a
+        DOCTYPE, has a bad number (negative mass, NaN origin, ...), or a joint rrp-pin does
+        not handle (floating, planar); the message names the element and, for urdfdom's own
+        errors, its detail. A :class:`~rrp_pin.errors.ModelLimitError` for a file, tree or
+        number past a limit of :mod:`rrp_pin.model.urdf_check`.
     InvalidValueError
         For an unknown robot, tip frame or locked joint, or a ``q_start`` of the wrong size.
     """
@@ -248,7 +250,7 @@ def load_robot(spec: RobotSpec) -> Robot:
 
     path, text, dirs, posture = _read(spec)
     root = check_urdf(text, str(path))
-    full = _build(text, str(path))
+    full = _build(canonical_text(root), str(path))  # the very tree that was checked
     coordinates = JointCoordinates.of(full, str(path))
     locked_names = _locked(spec.locked_joints, coordinates, robot_start.mimic_rules(root))
     tip = spec.tip_frame or chain_summary(root).tip

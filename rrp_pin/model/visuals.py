@@ -1,63 +1,150 @@
 """A robot's visual geometry for the scene, which never costs the analysis.
 
 Mesh files are looked up before Pinocchio loads them: ``package://pkg/rest`` in each
-package directory (``<dir>/pkg/rest``), other paths relative to the URDF's folder. A mesh
-that is not found is left out of the visuals (its link is drawn without it) with a note
-saying which file and where to point ``[robot] package_dirs``; if Pinocchio still fails,
-the scene is drawn without the robot's visuals, again with a note.
+package directory (``<dir>/pkg/rest``) and in the package that holds the URDF (a folder
+``pkg`` above it), other paths relative to the URDF's folder. A mesh is read only from
+inside the URDF's folder, a package directory or that package, after symbolic links and
+``..`` are resolved, only if it is a regular file, and only up to :data:`MAX_MESH_BYTES` a
+file and :data:`MAX_MESHES_BYTES` in all. Pinocchio is given each such file by its resolved
+path, so it opens the file that was checked. Any other mesh is left out of the visuals (its
+link is drawn without it) with a one-line note saying which file and why; if Pinocchio
+still fails, the scene is drawn without the robot's visuals, again with a note.
 """
 
 from __future__ import annotations
 
-import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rrp_pin.model import native_output
+from rrp_pin.model.urdf_check import canonical_text, parse_urdf
 
 if TYPE_CHECKING:
     import pinocchio
 
-__all__ = ["find_mesh", "visual_geometry"]
+__all__ = ["MAX_MESHES_BYTES", "MAX_MESH_BYTES", "MeshLookup", "find_mesh", "visual_geometry"]
+
+MAX_MESH_BYTES = 64 * 2**20
+"""Largest mesh file read [bytes]: twice example-robot-data's largest (28 MiB)."""
+
+MAX_MESHES_BYTES = 256 * 2**20
+"""Most mesh bytes read for one robot, each file counted once."""
+
+
+class MeshLookup:
+    """Where a URDF's mesh files may be read from, and which file a ``filename`` names.
+
+    Parameters
+    ----------
+    urdf_path
+        The URDF file (relative paths start from its folder).
+    package_dirs
+        Where ``package://`` paths are looked up; files inside them may be read.
+    """
+
+    def __init__(self, urdf_path: Path, package_dirs: list[Path]) -> None:
+        self.folder = Path(urdf_path).resolve().parent
+        self.package_dirs = [Path(d).resolve() for d in package_dirs]
+
+    def _candidates(self, filename: str) -> list[tuple[Path, Path]]:
+        """Each place the file may be, with the folder it must stay in."""
+        if filename.startswith("package://"):
+            rest = filename.removeprefix("package://")
+            package, _, inside = rest.partition("/")
+            own = [a for a in (self.folder, *self.folder.parents) if a.name == package]
+            return [(d / rest, d) for d in self.package_dirs] + [(a / inside, a) for a in own]
+        plain = Path(filename.removeprefix("file://"))
+        path = plain if plain.is_absolute() else self.folder / plain
+        return [(path, root) for root in (self.folder, *self.package_dirs)]
+
+    def locate(self, filename: str) -> tuple[Path | None, str]:
+        """The resolved mesh file and "" if it may be read; else None and why not.
+
+        The reason completes "mesh <filename> of link <name> ...".
+        """
+        outside = False
+        for candidate, root in self._candidates(filename):
+            try:
+                resolved = candidate.resolve()
+            except (OSError, RuntimeError):  # a loop of symbolic links, a name too long
+                continue
+            if not resolved.is_relative_to(root):
+                outside = True  # not looked at: whether it exists is none of the URDF's business
+                continue
+            try:
+                if resolved.is_file():
+                    return resolved, ""
+                if resolved.exists():
+                    return None, "is not a regular file; the link is drawn without it"
+            except OSError:
+                continue
+        if outside:
+            return None, (
+                "is outside the URDF's folder and the package directories, so it is not "
+                "read; the link is drawn without it (add its folder to [robot] package_dirs)"
+            )
+        return None, (
+            "not found; the link is drawn without it (set [robot] package_dirs to the "
+            "folder holding its package)"
+        )
 
 
 def find_mesh(filename: str, urdf_path: Path, package_dirs: list[Path]) -> Path | None:
-    """The mesh file a URDF's ``filename`` names, or None if it is nowhere to be found."""
-    if filename.startswith("package://"):
-        rest = filename.removeprefix("package://")
-        candidates = [Path(d) / rest for d in package_dirs]
-    else:
-        plain = Path(filename.removeprefix("file://"))
-        candidates = [plain if plain.is_absolute() else urdf_path.resolve().parent / plain]
-    return next((c for c in candidates if c.is_file()), None)
+    """The mesh file a URDF's ``filename`` names, or None if it is not found or not allowed.
+
+    See :class:`MeshLookup` for where a mesh may be.
+    """
+    return MeshLookup(urdf_path, package_dirs).locate(filename)[0]
 
 
-def _without_missing_meshes(
-    text: str, urdf_path: Path, package_dirs: list[Path]
-) -> tuple[str, list[str]]:
-    root = ET.fromstring(text)
-    notes = []
+def _readable_meshes(text: str, urdf_path: Path, package_dirs: list[Path]) -> tuple[str, list[str]]:
+    """The URDF with each mesh that may be read named by its resolved path, the others left out."""
+    root = parse_urdf(text, str(urdf_path))
+    lookup = MeshLookup(urdf_path, package_dirs)
+    notes: list[str] = []
+    sizes: dict[Path, int] = {}
     for link in root.findall("link"):
         for visual in link.findall("visual"):
             mesh = visual.find("geometry/mesh")
-            filename = mesh.get("filename", "") if mesh is not None else ""
-            if mesh is not None and find_mesh(filename, urdf_path, package_dirs) is None:
+            if mesh is None:
+                continue
+            filename = mesh.get("filename", "")
+            found, why = lookup.locate(filename)
+            if found is not None:
+                why = _too_large(found, sizes)
+            if why:
                 link.remove(visual)
-                notes.append(
-                    f"mesh {filename} of link {link.get('name')} not found; the link is drawn "
-                    "without it (set [robot] package_dirs to the folder holding its package)"
-                )
-    if not notes:
-        return text, notes
-    return ET.tostring(root, encoding="unicode"), notes
+                notes.append(f"mesh {filename} of link {link.get('name')} {why}")
+            else:
+                mesh.set("filename", str(found))
+    return canonical_text(root), notes
+
+
+def _too_large(path: Path, sizes: dict[Path, int]) -> str:
+    """Why a mesh is not read for its size ("" if it is read; ``sizes`` counts it then)."""
+    if path in sizes:
+        return ""
+    size = path.stat().st_size
+    if size > MAX_MESH_BYTES:
+        return (
+            f"is {size / 2**20:.0f} MiB, beyond the {MAX_MESH_BYTES // 2**20} MiB rrp-pin "
+            "reads; the link is drawn without it"
+        )
+    if sum(sizes.values()) + size > MAX_MESHES_BYTES:
+        return (
+            f"would take the meshes past the {MAX_MESHES_BYTES // 2**20} MiB rrp-pin reads "
+            "for one robot; the link is drawn without it"
+        )
+    sizes[path] = size
+    return ""
 
 
 def visual_geometry(
     model: pinocchio.Model, urdf: str, urdf_path: Path, package_dirs: list[Path]
 ) -> tuple[pinocchio.GeometryModel, tuple[str, ...]]:
-    """The visual geometry of ``model`` from its URDF text, and notes on what is missing.
+    """The visual geometry of ``model`` from its URDF text, and notes on what is left out.
 
     Parameters
     ----------
@@ -73,15 +160,14 @@ def visual_geometry(
     import coal
     import pinocchio as pin
 
-    text, notes = _without_missing_meshes(urdf, urdf_path, package_dirs)
-    dirs = [str(d) for d in package_dirs]
+    text, notes = _readable_meshes(urdf, urdf_path, package_dirs)
     # The meshes are drawn, not collided: the bounding volumes of plain OBBs are built in
     # three quarters of the time of the default OBBRSS ones (the triangles are the same).
     loader = coal.MeshLoader(coal.BV_OBB)
     try:
         with native_output.captured():
             visuals = pin.buildGeomFromUrdfString(
-                model, text, pin.GeometryType.VISUAL, package_dirs=dirs, mesh_loader=loader
+                model, text, pin.GeometryType.VISUAL, package_dirs=[], mesh_loader=loader
             )
     except (ValueError, RuntimeError) as error:
         reason = " ".join(str(error).split())[:200]
