@@ -449,3 +449,43 @@ def test_the_readmes_layout_names_every_module_of_the_package():
         assert set(re.split(r"[,\s]+", names.strip())) == modules, folder
     folders = {p.name for p in package.iterdir() if p.is_dir() and p.name != "__pycache__"}
     assert set(re.findall(r"^      (\w+)/", block, re.MULTILINE)) == folders
+
+
+def _usage_columns(joints: tuple[str, ...], prismatic: tuple[bool, ...]) -> list[str]:
+    """The column table of usage.md expanded for these joints (``<j>`` each joint in turn).
+
+    A cell ``a_<j>_Nm`` names ``_N`` for a prismatic joint; ``x_<j>_rad`` or ``x_<j>_m``
+    (or ``_m``) names its second form for one.
+    """
+    out = []
+    for cell, *_ in _table_rows(DOCS / "usage.md", "columns"):
+        names = re.findall(r"`([^`]+)`", cell)
+        if "<j>" not in names[0]:
+            out += [n.strip() for name in names for n in name.split(",")]
+            continue
+        revolute = names[0]
+        if len(names) > 1:
+            other = names[1]
+            linear = other if "<j>" in other else revolute.rsplit("_", 1)[0] + other
+        else:
+            linear = revolute[: -len("_Nm")] + "_N" if revolute.endswith("_Nm") else revolute
+        for joint, is_prismatic in zip(joints, prismatic, strict=True):
+            out.append((linear if is_prismatic else revolute).replace("<j>", joint))
+    return out
+
+
+def test_the_usage_pages_columns_are_the_seed_runs(seed_out, seed_analysis):
+    header = (seed_out / "reactions.csv").read_text(encoding="utf-8").splitlines()[0]
+    expanded = _usage_columns(seed_analysis.joint_names, seed_analysis.prismatic)
+    assert expanded == header.split(",")
+
+
+def test_the_usage_pages_outputs_are_the_files_of_a_run(seed_out):
+    rows = _table_rows(DOCS / "usage.md", "file")
+    named = {name for row in rows for name in re.findall(r"`([\w.]+\.\w+)`", row[0])}
+    assert {p.name for p in seed_out.iterdir()} | {"scene.png"} <= named
+    text = (DOCS / "usage.md").read_text(encoding="utf-8")
+    summary_row = next(line for line in text.splitlines() if line.startswith("| `summary.json`"))
+    summary = json.loads((seed_out / "summary.json").read_text(encoding="utf-8"))
+    keys = [k for k in re.findall(r"`(\w+)`", summary_row) if k in summary]
+    assert list(dict.fromkeys(keys)) == list(summary)
