@@ -11,6 +11,9 @@ import math
 from collections.abc import Iterable, Sequence
 from typing import TYPE_CHECKING
 
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
 from rrp_pin._markdown import table
 from rrp_pin.model.params import ArmParams
 
@@ -18,6 +21,8 @@ if TYPE_CHECKING:
     from rrp_pin.result import Analysis
 
 __all__ = [
+    "NO_TIME",
+    "ROUNDING_REL",
     "ROUNDING_SI",
     "arm_text",
     "case_line",
@@ -28,15 +33,54 @@ __all__ = [
     "markdown",
     "peak_table",
     "peak_values",
+    "round_off",
+    "rounding_tolerance",
     "summary",
     "verdict_line",
+    "when",
 ]
 
 ROUNDING_SI = 1e-9
-"""[N·m or N]: an effort below this in size is zero but for rounding, and shown as 0."""
+"""[SI units]: a number below this in size is zero but for rounding, and shown as 0."""
+
+ROUNDING_REL = 1e-9
+"""A number within this fraction of the largest magnitude of its kind (the same quantity
+over every joint and sample of the analysis: the efforts, the speeds, the powers, the
+works) is zero but for rounding too, and shown as 0 (:func:`round_off`)."""
+
+NO_TIME = "—"
+"""Shown for the time of a peak of a series that is zero everywhere."""
 
 _SYMBOLS = {"theta1": "τ1", "theta2": "τ2", "s3": "f3"}
 _PART_TITLES = {"gravity": "gravity", "force": "tip force", "total": "total"}
+
+
+def rounding_tolerance(scale: float) -> float:
+    """Below this size a number of a kind whose largest magnitude is ``scale`` is 0.
+
+    ``max(ROUNDING_SI, ROUNDING_REL * scale)``: relative to the largest of its kind, and
+    never below :data:`ROUNDING_SI` in SI units.
+    """
+    return max(ROUNDING_SI, ROUNDING_REL * float(scale)) if math.isfinite(scale) else ROUNDING_SI
+
+
+def round_off(values: ArrayLike, scale: float | None = None) -> NDArray[np.float64]:
+    """``values`` with every round-off of zero set to exactly 0, never ``-0.0``.
+
+    Parameters
+    ----------
+    values
+        Numbers of one kind (one quantity, SI units); NaN and infinity are kept.
+    scale
+        The largest magnitude of that kind; by default the largest finite one of
+        ``values``. A number within :func:`rounding_tolerance` of 0 becomes 0.
+    """
+    array = np.asarray(values, dtype=float)
+    if scale is None:
+        finite = np.abs(array[np.isfinite(array)])
+        scale = float(np.max(finite)) if finite.size else 0.0
+    zero = np.abs(array) <= rounding_tolerance(scale)
+    return np.where(zero, 0.0, array) + 0.0  # + 0.0 turns -0.0 into 0.0
 
 
 def effort_symbol(joint: str) -> str:
@@ -114,23 +158,28 @@ def case_line(analysis: Analysis) -> str:
     return f"{arm_text(analysis)}; {loads}; {motion}; {samples}"
 
 
-def peak_values(analysis: Analysis) -> list[tuple[str, list[tuple[float, str, float]]]]:
+def peak_values(analysis: Analysis) -> list[tuple[str, list[tuple[float, str, float | None]]]]:
     """Per joint: its name and, per part, ``(value, unit, time [s])`` at the peak.
 
     The value is signed, in the unit shown (:func:`effort_scale`), and exactly 0 when the
-    effort is zero but for rounding (:data:`ROUNDING_SI`).
+    effort is zero but for rounding (:func:`rounding_tolerance`); the time is ``None``
+    when the effort is zero everywhere (no peak, no time).
     """
     peaks = {(p.joint, p.part): p for p in analysis.peaks()}
     rows = []
     for j, joint in enumerate(analysis.joint_names):
         scale, unit = effort_scale(analysis, j)
-        cells = []
+        cells: list[tuple[float, str, float | None]] = []
         for part in _PART_TITLES:
             peak = peaks[(joint, part)]
-            value = scale * peak.value if abs(peak.value) > ROUNDING_SI else 0.0
-            cells.append((value, unit, peak.time_s))
+            cells.append((scale * peak.value + 0.0, unit, None if peak.zero else peak.time_s))
         rows.append((joint, cells))
     return rows
+
+
+def when(time_s: float | None, unit: str = " s") -> str:
+    """A peak's time as ``0.427 s``, or :data:`NO_TIME` for a series zero everywhere."""
+    return NO_TIME if time_s is None else f"{time_s:.3f}{unit}"
 
 
 def _units(analysis: Analysis) -> str:
@@ -145,7 +194,12 @@ def peak_table(analysis: Analysis) -> list[str]:
         f"  {'joint':<{width}}" + "".join(f"{name:>24}" for name in _PART_TITLES.values()),
     ]
     for joint, values in peak_values(analysis):
-        cells = [f"{v:>10.4g} {unit:<4} @ {t:5.3f} s" for v, unit, t in values]
+        cells = [
+            f"{v:>10.4g} {unit:<4} @ {t:5.3f} s"
+            if t is not None
+            else f"{v:>10.4g} {unit:<4} {'@ ' + NO_TIME:<9}"
+            for v, unit, t in values
+        ]
         lines.append(f"  {joint:<{width}}" + "".join(f"{cell:>24}" for cell in cells))
     return lines
 
@@ -196,7 +250,7 @@ def summary(analysis: Analysis, written: Sequence[str]) -> str:
 
 def _cells(analysis: Analysis) -> list[tuple[str, list[str]]]:
     return [
-        (joint, [f"{v:.4g} {unit} at {t:.3f} s" for v, unit, t in values])
+        (joint, [f"{v:.4g} {unit} at {when(t)}" for v, unit, t in values])
         for joint, values in peak_values(analysis)
     ]
 

@@ -60,15 +60,20 @@ class Peak:
     part
         ``"gravity"``, ``"force"`` or ``"total"``.
     value
-        The signed effort at the peak [N·m or N].
+        The signed effort at the peak [N·m or N]; exactly 0 when the effort is zero but
+        for rounding (:func:`rrp_pin.describe.rounding_tolerance`).
     time_s
         When it occurs [s] (the first time, if several).
+    zero
+        Whether the effort is zero everywhere (but for rounding): then the peak has no
+        meaningful time (``null`` in ``summary.json``, "—" in text).
     """
 
     joint: str
     part: str
     value: float
     time_s: float
+    zero: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -234,13 +239,19 @@ class Analysis(SampleMotion):
         return size_actuators(self)
 
     def peaks(self) -> list[Peak]:
-        """Peak magnitude of every joint's gravity, force, total, inertial and dynamic effort."""
+        """Peak magnitude of every joint's gravity, force, total, inertial and dynamic effort.
+
+        Round-off of zero is 0 (relative to the largest effort of the analysis, every part
+        and joint: :func:`rrp_pin.describe.round_off`), and a peak of 0 is ``zero``.
+        """
+        parts = {part: getattr(self, part) for part in (*PARTS, *DYNAMIC_PARTS)}
+        scale = max(float(np.max(np.abs(series), initial=0.0)) for series in parts.values())
         out = []
-        for part in (*PARTS, *DYNAMIC_PARTS):
-            series = getattr(self, part)
+        for part, series in parts.items():
             for j, name in enumerate(self.joint_names):
                 i = int(np.argmax(np.abs(series[:, j])))
-                out.append(Peak(name, part, float(series[i, j]), float(self.t_s[i])))
+                value = float(describe.round_off(series[i, j], scale))
+                out.append(Peak(name, part, value, float(self.t_s[i]), value == 0.0))
         return out
 
     def telling_samples(self, parts: Sequence[str] = PARTS) -> NDArray[np.int64]:

@@ -147,8 +147,10 @@ def _expected_cells(analysis: rrp_pin.Analysis) -> dict[str, list[str]]:
         cells = []
         for series in parts:
             i = int(np.argmax(np.abs(series[:, j])))
-            value = scale * series[i, j] if abs(series[i, j]) > 1e-9 else 0.0
-            cells.append(f"{value:.4g} {unit} at {analysis.t_s[i]:.3f} s")
+            if np.all(series[:, j] == 0.0):  # zero everywhere: no time (issue 23)
+                cells.append(f"0 {unit} at —")
+            else:
+                cells.append(f"{scale * series[i, j]:.4g} {unit} at {analysis.t_s[i]:.3f} s")
         out[joint] = cells
     return out
 
