@@ -489,3 +489,41 @@ def test_the_usage_pages_outputs_are_the_files_of_a_run(seed_out):
     summary = json.loads((seed_out / "summary.json").read_text(encoding="utf-8"))
     keys = [k for k in re.findall(r"`(\w+)`", summary_row) if k in summary]
     assert list(dict.fromkeys(keys)) == list(summary)
+
+
+def _default(function: object, parameter: str) -> object:
+    import inspect
+
+    return inspect.signature(function).parameters[parameter].default
+
+
+def test_the_readmes_limits_are_the_codes():
+    from rrp_pin import _validate
+    from rrp_pin.model import statics
+    from rrp_pin.outputs import figure_parts, report_tables, scene
+    from rrp_pin.symbolic.exact import ExactNumbers
+
+    near_axis = _default(rrp_pin.analyze, "near_axis_fraction")
+    text = " ".join(README.read_text(encoding="utf-8").split())
+    limits = {
+        r"closer than ([\d.]+) % of `s3_max`": 100 * near_axis,
+        r"coordinate over ([\d.]+) m is taken for millimetres": _validate.MAX_LENGTH_M,
+        r"an angle within ([\de.-]+) rad of a multiple": ExactNumbers().snap_tol_rad,
+        r"within the budget \(([\d.]+) s;": _default(rrp_pin.equations, "budget_s"),
+        r"From (\d+) configurations on": statics.BATCH_MIN,
+        r"keeps at most (\d+) key frames": scene.MAX_KEY_FRAMES,
+        r"over (\d+) samples its tables show": report_tables.MAX_TABLE_ROWS,
+        r"draw at most about (\d+) samples": figure_parts.MAX_PLOTTED,
+    }
+    for pattern, value in limits.items():
+        found = re.search(pattern, text)
+        assert found is not None, pattern
+        assert float(found[1]) == pytest.approx(value, rel=1e-12), pattern
+
+
+def test_the_theorys_holding_example_is_the_seed_runs(seed_analysis):
+    text = (DOCS / "theory.md").read_text(encoding="utf-8")
+    found = re.search(r"= \+([\d.]+) N·mm for the seed's 3 kg link of 125 mm", text)
+    assert found is not None
+    assert seed_analysis.t_s[0] == 0.0  # at home: link 3 out horizontally
+    assert float(found[1]) == round(1e3 * seed_analysis.gravity[0, 1], 1)
