@@ -1,7 +1,9 @@
 """The command line: ``rrp-pin``, ``python -m rrp_pin`` and ``scripts/analyze.py`` are this.
 
-Exit status 0 on success, 2 on bad input (one line on stderr, nothing written), 1 on an
-unexpected internal error (one line; ``--debug`` shows the traceback).
+Exit status 0 on success, 2 on bad input (one line on stderr, nothing written; an output
+folder that cannot be written, or holds files no run wrote, is bad input too), 1 on an
+unexpected internal error or Ctrl-C (one line; ``--debug`` shows the traceback). The output
+folder is replaced as a whole, under a lock (:func:`rrp_pin.outputs.files.staged_output`).
 """
 
 from __future__ import annotations
@@ -13,7 +15,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from rrp_pin.errors import InvalidValueError, RenderError, ResultCheckError, RRPError
+from rrp_pin.errors import RenderError, ResultCheckError, RRPError
+from rrp_pin.outputs.files import InterruptedAfterWriting, check_output_path
 from rrp_pin.stopwatch import Stopwatch
 
 if TYPE_CHECKING:
@@ -107,9 +110,7 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
 
         print("\n".join(catalog_lines()))
         return 0
-    out: Path = args.out
-    if out.exists() and not out.is_dir():
-        raise InvalidValueError("--out", str(out), "a folder (this is a file)")
+    check_output_path(args.out)  # what it holds is checked once the results are ready
     with contextlib.ExitStack() as stack:
         browser = None
         if not args.no_still:  # Chromium starts first, while NumPy, the case, model... load
@@ -162,12 +163,22 @@ def _analyse_and_write(
         browser=browser,
         stopwatch=clock,
     )
+    args.written = True  # from here on, an interrupted run has written its results
     for note in written.notes:
         print(f"note: {note}", file=sys.stderr)
     print(summary(analysis, [str(path) for path in written.files]))
     if args.timings:
         print(clock.line(), file=sys.stderr)
     return 0
+
+
+def _interrupted(interrupt: KeyboardInterrupt, args: argparse.Namespace | None) -> str:
+    """What Ctrl-C left: the output folder as it was, or this run's complete results."""
+    if args is None:
+        return "interrupted; nothing was written"
+    if isinstance(interrupt, InterruptedAfterWriting) or getattr(args, "written", False):
+        return f"interrupted after the results were written to {args.out}"
+    return f"interrupted; nothing was written ({args.out} is as it was)"
 
 
 def _one_line(error: BaseException) -> str:
@@ -185,16 +196,18 @@ def main(argv: Sequence[str] | None = None, *, prog: str = "rrp-pin") -> int:
         The command's name in usage and error messages.
     """
     debug = "--debug" in (sys.argv[1:] if argv is None else argv)
+    args = None
     try:
-        return _run(_parser(prog).parse_args(argv), Stopwatch())
+        args = _parser(prog).parse_args(argv)
+        return _run(args, Stopwatch())
     except ResultCheckError as error:
         print(f"internal error: {_one_line(error)}; nothing was written", file=sys.stderr)
         return EXIT_INTERNAL
     except RRPError as error:
         print(f"error: {_one_line(error)}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except KeyboardInterrupt:
-        print("interrupted; nothing was written", file=sys.stderr)
+    except KeyboardInterrupt as interrupt:
+        print(_interrupted(interrupt, args), file=sys.stderr)
         return EXIT_INTERNAL
     except Exception as error:
         if debug:

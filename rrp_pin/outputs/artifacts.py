@@ -2,8 +2,10 @@
 
 ``reactions.csv``, the URDF (``rrp.urdf``, or ``<robot name>.urdf``), the plots,
 ``scene.html``, ``scene.png`` (when a Chromium is found), ``report.md``, ``equations.md``
-(when asked for) and ``summary.json``. They are written into a staging folder and moved
-into place only when all are complete (:func:`rrp_pin.outputs.files.staged_output`).
+(when asked for) and ``summary.json``. They are written into a staging folder that
+replaces the output folder as a whole only when all are complete, under a lock
+(:func:`rrp_pin.outputs.files.staged_output`); ``summary.json`` lists them, so that the
+next run knows what it may replace.
 """
 
 from __future__ import annotations
@@ -35,6 +37,9 @@ SCENE_PNG = "scene.png"
 """File name of the still of the 3D scene."""
 
 _ERRATA = Path(__file__).resolve().parents[2] / "docs" / "seed-errata.md"
+_OTHER_FILES = ("rrp.urdf", SCENE_PNG, *ENVELOPE_FILES, EQUATIONS_MD, "report.md", SUMMARY_JSON)
+"""Files a run may write beyond its first names: rrp-pin before issue 23 kept an earlier
+run's files that a later run did not write, unlisted in the later ``summary.json``."""
 
 
 @dataclass(frozen=True)
@@ -101,7 +106,8 @@ def write_artifacts(
         The arm it was made with (its URDF is written, and drawn in the scene);
         ``analysis.arm`` when omitted.
     out_dir
-        The output folder; created if missing, its other files kept.
+        The output folder, replaced as a whole: missing (it is created), empty, or the
+        folder of an earlier run (nothing in it but files that run wrote).
     still
         Whether to render ``scene.png`` with headless Chromium.
     with_envelope
@@ -120,6 +126,12 @@ def write_artifacts(
     -------
     Written
         The files and the notes for the user.
+
+    Raises
+    ------
+    InvalidValueError
+        If ``out_dir`` cannot be written, or holds anything an earlier run did not write
+        (:func:`rrp_pin.outputs.files.staged_output`); checked before anything is written.
     """
     from rrp_pin.outputs.browser import start_still
     from rrp_pin.outputs.scene import render_scene
@@ -133,7 +145,8 @@ def write_artifacts(
         raise not_for_robots(arm.spec.name)
     with clock.stage("analysis"):
         analysis.sizing.check()
-    with staged_output(out_dir, optional=[SCENE_PNG]) as staging, contextlib.ExitStack() as jobs:
+    known = {*names, *_OTHER_FILES}  # in an earlier run's folder, whether listed or not
+    with staged_output(out_dir, known=known) as staging, contextlib.ExitStack() as jobs:
         with clock.stage("plots"):  # drawn on one core while the rest goes on
             figures = start_figures(analysis, staging)
             jobs.callback(figures.cancel)

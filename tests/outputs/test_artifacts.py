@@ -6,6 +6,7 @@ import re
 from pathlib import Path
 
 import numpy as np
+import pytest
 from independent import OUTPUT_FILES
 
 import rrp_pin
@@ -27,18 +28,44 @@ def test_files_are_listed_in_order_and_the_report_links_the_errata(tmp_path, see
     assert (out / "rrp.urdf").read_text() == seed_arm.urdf
 
 
-def test_a_run_without_a_still_removes_an_old_one(tmp_path, seed_arm, monkeypatch):
+def test_a_run_without_a_still_replaces_an_earlier_run_with_one(tmp_path, seed_arm, monkeypatch):
     out = tmp_path / "out"
     out.mkdir()
     (out / "scene.png").write_bytes(b"a still of an earlier case")
+    (out / "envelope.png").write_bytes(b"kept by rrp-pin before issue 23, unlisted")
+    (out / "summary.json").write_text('{"files": ["scene.png", "summary.json"]}')
     monkeypatch.setenv("RRP_PIN_CHROMIUM", str(tmp_path / "none"))
     written = write_artifacts(rrp_pin.analyze(rrp_pin.Case(), seed_arm), seed_arm, out)
-    assert written.notes == (
-        "cannot render the scene still: no Chromium found; install Debian's "
-        "chromium-headless-shell (or chromium) or set RRP_PIN_CHROMIUM; going on without "
-        "scene.png",
+    (note,) = written.notes  # what the browser module says about the missing Chromium
+    assert note.startswith("cannot render the scene still: ")
+    assert note.endswith("; going on without scene.png")
+    assert sorted(p.name for p in out.iterdir()) == sorted(p.name for p in written.files)
+    assert "scene.png" not in {p.name for p in written.files}
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def test_a_user_file_in_the_folder_stops_the_run_before_anything_is_written(
+    tmp_path, seed_arm, monkeypatch
+):
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "report.md").mkdir()  # named like an output, but a folder: the user's
+    (out / "report.md" / "notes.txt").write_text("mine")
+    (out / "summary.json").write_text('{"files": ["report.md", "summary.json"]}')
+    with pytest.raises(rrp_pin.InvalidValueError) as raised:
+        write_artifacts(rrp_pin.analyze(rrp_pin.Case(), seed_arm), seed_arm, "out", still=False)
+    assert str(raised.value) == (
+        "--out = 'out': expected a new or empty folder, or the output folder of an earlier run "
+        "(its report.md is a folder, which no run of rrp-pin wrote; move it out of the folder "
+        "or choose another --out)"
     )
-    assert not (out / "scene.png").exists()
+    assert sorted(str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*")) == [
+        "out",
+        "out/report.md",
+        "out/report.md/notes.txt",
+        "out/summary.json",
+    ]
 
 
 def test_the_report_states_the_scale_of_the_polytope_in_the_scene(tmp_path):

@@ -1,20 +1,45 @@
-"""reactions.csv and the staged output folder."""
+"""reactions.csv and the staged output folder: what it replaces, what it refuses."""
 
 from __future__ import annotations
 
 import csv
+import hashlib
+import json
 import os
+from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 import rrp_pin
-from rrp_pin.outputs.files import staged_output, write_reactions_csv
+from rrp_pin.outputs.files import check_output_path, staged_output, write_reactions_csv
 
 
 @pytest.fixture(scope="module")
 def analysis() -> rrp_pin.Analysis:
     return rrp_pin.analyze()
+
+
+def earlier_run(out: Path, files: dict[str, str]) -> None:
+    """An output folder as a run leaves it: its files, and a summary.json listing them."""
+    out.mkdir(parents=True, exist_ok=True)
+    for name, text in files.items():
+        (out / name).write_text(text)
+    (out / "summary.json").write_text(json.dumps({"files": [*files, "summary.json"]}))
+
+
+def digest(folder: Path) -> dict[str, str]:
+    """Every entry under ``folder`` (links as links) and its content."""
+    found = {}
+    for path in sorted(folder.rglob("*")):
+        if path.is_symlink():
+            found[str(path.relative_to(folder))] = "-> " + os.readlink(path)
+        elif path.is_file():
+            found[str(path.relative_to(folder))] = hashlib.sha256(path.read_bytes()).hexdigest()
+        else:
+            found[str(path.relative_to(folder))] = "folder"
+    return found
 
 
 def test_csv_round_trips_every_value_exactly(analysis, tmp_path):
@@ -35,18 +60,52 @@ def test_csv_round_trips_every_value_exactly(analysis, tmp_path):
     assert {r["segment"] for r in rows} == {"1"}
 
 
-def test_staging_creates_a_missing_folder(tmp_path):
+HOSTILE = '=HYPERLINK("http://evil.example/?leak","click")'
+
+
+def test_csv_text_cells_a_spreadsheet_would_run_start_with_a_quote_and_numbers_stay(tmp_path):
+    names = [HOSTILE, "+1", "-x", "@SUM(A1)", "\tcmd", "\rcmd", "plain", "a,b"]
+    table = SimpleNamespace(
+        t_s=np.array([0.0, 0.5]),
+        columns=lambda: [
+            ("t_s", np.array([0.0, 0.5])),
+            (f"{HOSTILE}_rad", np.array([-1.5, -0.0])),
+            ("@total_Nm", np.array([-2.25, 3.0])),
+            ("segment", np.array([1, -2])),
+            ("limiting_joint", np.array(names[:2])),
+            ("other_joint", np.array(names[2:4])),
+            ("third_joint", np.array(names[4:6])),
+            ("fourth_joint", np.array(names[6:])),
+        ],
+    )
+    path = tmp_path / "reactions.csv"
+    write_reactions_csv(table, path)
+    assert path.read_bytes().decode().splitlines(keepends=True)[0] == (
+        't_s,"\'=HYPERLINK(""http://evil.example/?leak"",""click"")_rad",\'@total_Nm,'
+        "segment,limiting_joint,other_joint,third_joint,fourth_joint\n"
+    )
+    with path.open(newline="") as stream:
+        rows = list(csv.reader(stream))
+    assert rows[1:] == [
+        ["0.0", "-1.5", "-2.25", "1", f"'{HOSTILE}", "'-x", "'\tcmd", "plain"],
+        ["0.5", "-0.0", "3.0", "-2", "'+1", "'@SUM(A1)", "'\rcmd", "a,b"],
+    ]
+
+
+def test_staging_creates_a_missing_folder_and_leaves_nothing_beside_it(tmp_path):
     out = tmp_path / "nested" / "out"
     with staged_output(out) as staging:
         (staging / "a.txt").write_text("a")
+        assert staging.parent == out.parent
+        assert len(staging.name) <= 32  # so that a name of 255 bytes still fits beside it
     assert (out / "a.txt").read_text() == "a"
-    assert sorted(p.name for p in out.parent.iterdir()) == ["out"]
+    assert sorted(p.name for p in out.parent.iterdir()) == ["out"]  # no lock, no staging
 
 
 def test_failure_leaves_an_existing_folder_untouched(tmp_path):
     out = tmp_path / "out"
-    out.mkdir()
-    (out / "reactions.csv").write_text("old")
+    earlier_run(out, {"reactions.csv": "old"})
+    before = digest(tmp_path)
 
     def half_written_run() -> None:
         with staged_output(out) as staging:
@@ -55,24 +114,32 @@ def test_failure_leaves_an_existing_folder_untouched(tmp_path):
 
     with pytest.raises(RuntimeError, match="boom"):
         half_written_run()
-    assert [p.name for p in tmp_path.iterdir()] == ["out"]
-    assert (out / "reactions.csv").read_text() == "old"
+    assert digest(tmp_path) == before
 
 
-def test_success_replaces_files_and_keeps_others(tmp_path):
+def test_an_earlier_run_is_replaced_as_a_whole(tmp_path):
     out = tmp_path / "out"
-    out.mkdir()
-    (out / "reactions.csv").write_text("old")
-    (out / "notes.txt").write_text("mine")
+    earlier_run(out, {"reactions.csv": "old", "scene.png": "an old still"})
     with staged_output(out) as staging:
         (staging / "reactions.csv").write_text("new")
+        (staging / "summary.json").write_text('{"files": ["reactions.csv", "summary.json"]}')
+    assert sorted(p.name for p in out.iterdir()) == ["reactions.csv", "summary.json"]
     assert (out / "reactions.csv").read_text() == "new"
-    assert (out / "notes.txt").read_text() == "mine"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
 
 
-def test_a_new_folder_gets_the_umask_permissions_not_private_ones(tmp_path):
+def test_unlisted_files_of_an_older_rrp_pin_count_as_its_own_when_known(tmp_path):
     out = tmp_path / "out"
+    earlier_run(out, {"reactions.csv": "old"})
+    (out / "envelope.png").write_text("kept by rrp-pin before issue 23, not listed")
+    with staged_output(out, known=["envelope.png"]) as staging:
+        (staging / "reactions.csv").write_text("new")
+    assert sorted(p.name for p in out.iterdir()) == ["reactions.csv"]
+
+
+def test_an_empty_folder_is_replaced_with_the_umask_permissions(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir(mode=0o700)
     previous = os.umask(0o022)
     try:
         with staged_output(out) as staging:
@@ -80,25 +147,194 @@ def test_a_new_folder_gets_the_umask_permissions_not_private_ones(tmp_path):
     finally:
         os.umask(previous)
     assert out.stat().st_mode & 0o777 == 0o755
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
 
 
-def test_optional_files_this_run_did_not_write_are_removed(tmp_path):
+def test_a_new_folder_gets_the_umask_permissions_not_private_ones(tmp_path):
     out = tmp_path / "out"
+    previous = os.umask(0o027)
+    try:
+        with staged_output(out) as staging:
+            (staging / "a.txt").write_text("a")
+    finally:
+        os.umask(previous)
+    assert out.stat().st_mode & 0o777 == 0o750
+
+
+def _user_notes(out: Path) -> None:
+    earlier_run(out, {"reactions.csv": "old"})
+    (out / "notes.txt").write_text("mine")
+
+
+def _folder_named_like_an_output(out: Path) -> None:
+    earlier_run(out, {"reactions.csv": "old"})
+    (out / "report.md").mkdir()
+    (out / "report.md" / "notes.txt").write_text("mine")
+
+
+def _folder_named_like_a_listed_output(out: Path) -> None:
+    earlier_run(out, {"scene.png": "old"})
+    (out / "scene.png").unlink()
+    (out / "scene.png").mkdir()
+    (out / "scene.png" / "notes.txt").write_text("mine")
+
+
+def _summary_linked_to_a_folder(out: Path) -> None:
+    earlier_run(out, {"reactions.csv": "old"})
+    (out.parent / "elsewhere").mkdir()
+    (out.parent / "elsewhere" / "notes.txt").write_text("mine")
+    (out / "summary.json").unlink()
+    (out / "summary.json").symlink_to(out.parent / "elsewhere")
+
+
+def _listed_link(out: Path) -> None:
+    earlier_run(out, {"reactions.csv": "old"})
+    (out / "reactions.csv").unlink()
+    (out / "reactions.csv").symlink_to(out.parent / "mine.csv")
+
+
+def _not_an_output_folder(out: Path) -> None:
     out.mkdir()
-    for name in ("scene.png", "mine.png"):
-        (out / name).write_text("old")
-    with staged_output(out, optional=["scene.png", "absent.png"]) as staging:
-        (staging / "reactions.csv").write_text("new")
-    assert sorted(p.name for p in out.iterdir()) == ["mine.png", "reactions.csv"]
-    with staged_output(out, optional=["scene.png"]) as staging:
-        (staging / "scene.png").write_text("new")
-    assert (out / "scene.png").read_text() == "new"
+    (out / "reactions.csv").write_text("someone's own table")
+    (out / "thesis.tex").write_text("mine")
 
 
-def test_a_folder_that_cannot_be_made_is_bad_input(tmp_path):
+def _summary_not_from_rrp_pin(out: Path) -> None:
+    out.mkdir()
+    (out / "summary.json").write_text('["not", "ours"]')
+
+
+REFUSED = {
+    "a user's notes.txt": (_user_notes, "it holds notes.txt, which no run of rrp-pin wrote"),
+    "a folder named report.md": (
+        _folder_named_like_an_output,
+        "its report.md is a folder, which no run of rrp-pin wrote",
+    ),
+    "a folder named like a listed file": (
+        _folder_named_like_a_listed_output,
+        "its scene.png is a folder, which no run of rrp-pin wrote",
+    ),
+    "summary.json a link to a folder": (
+        _summary_linked_to_a_folder,
+        "its summary.json is not one that a run of rrp-pin wrote",
+    ),
+    "a listed file replaced by a link": (
+        _listed_link,
+        "its reactions.csv is a link, which no run of rrp-pin wrote",
+    ),
+    "not an output folder": (
+        _not_an_output_folder,
+        "it holds reactions.csv and 1 more but no summary.json of a run",
+    ),
+    "a summary.json of something else": (
+        _summary_not_from_rrp_pin,
+        "its summary.json is not one that a run of rrp-pin wrote",
+    ),
+}
+
+
+@pytest.mark.parametrize(("make", "reason"), REFUSED.values(), ids=REFUSED.keys())
+def test_a_folder_with_anything_no_run_wrote_is_refused_before_anything_is_written(
+    tmp_path, monkeypatch, make, reason
+):
+    monkeypatch.chdir(tmp_path)
+    out = Path("out")
+    make(tmp_path / "out")
+    before = digest(tmp_path)
+    with (
+        pytest.raises(rrp_pin.InvalidValueError) as raised,
+        staged_output(out, known=["report.md"]),
+    ):
+        pytest.fail("the body ran")
+    assert str(raised.value) == (
+        f"--out = '{out}': expected a new or empty folder, or the output folder of an earlier "
+        f"run ({reason}; move it out of the folder or choose another --out)"
+    )
+    assert digest(tmp_path) == before
+
+
+def test_a_user_file_that_appears_while_the_run_writes_stops_the_swap(tmp_path):
+    out = tmp_path / "out"
+    earlier_run(out, {"reactions.csv": "old"})
+
+    def late_file() -> None:
+        with staged_output(out) as staging:
+            (staging / "reactions.csv").write_text("new")
+            (out / "late.txt").write_text("mine")
+
+    with pytest.raises(rrp_pin.InvalidValueError, match=r"it holds late.txt, which no run"):
+        late_file()
+    assert (out / "late.txt").read_text() == "mine"
+    assert (out / "reactions.csv").read_text() == "old"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def test_a_folder_that_cannot_be_made_is_bad_input(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
     (tmp_path / "file").write_text("x")
     with (
-        pytest.raises(rrp_pin.InvalidValueError, match=r"^--out = .*: expected a folder that can"),
-        staged_output(tmp_path / "file" / "out"),
+        pytest.raises(rrp_pin.InvalidValueError) as raised,
+        staged_output("file/out"),
     ):
-        pass
+        pytest.fail("the body ran")
+    assert str(raised.value) == (
+        "--out = 'file/out': expected a folder that can be created and written to "
+        f"({tmp_path / 'file'} is a file)"
+    )
+
+
+def test_a_name_of_255_bytes_is_written_and_one_of_256_refused(tmp_path, monkeypatch):
+    out = tmp_path / ("o" * 255)
+    earlier_run(out, {"reactions.csv": "old"})
+    with staged_output(out) as staging:
+        (staging / "reactions.csv").write_text("new")
+    assert (out / "reactions.csv").read_text() == "new"
+    assert sorted(p.name for p in tmp_path.iterdir()) == [out.name]
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(rrp_pin.InvalidValueError) as raised:
+        check_output_path("ab/" + "é" * 128)
+    assert str(raised.value).endswith(
+        ": expected a folder that can be created and written to (its name has 256 bytes, and "
+        "a name has at most 255)"
+    )
+    assert str(raised.value).startswith("--out = 'ab/éééé")
+
+
+def test_links_loops_and_links_to_nothing(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "loop").symlink_to(tmp_path / "loop")
+    (tmp_path / "dangling").symlink_to(tmp_path / "nowhere")
+    (tmp_path / "real").mkdir()
+    (tmp_path / "link").symlink_to(tmp_path / "real")
+    expected = "expected a folder that can be created and written to"
+    with pytest.raises(rrp_pin.InvalidValueError) as raised:
+        check_output_path("loop")
+    assert str(raised.value) == (
+        f"--out = 'loop': {expected} (it is a symbolic link loop "
+        f"({tmp_path / 'loop'} -> {tmp_path / 'loop'}))"
+    )
+    with pytest.raises(rrp_pin.InvalidValueError) as raised:
+        check_output_path("dangling/out")
+    assert str(raised.value) == (
+        f"--out = 'dangling/out': {expected} ({tmp_path / 'dangling'} is "
+        f"a symbolic link to {tmp_path / 'nowhere'}, which does not exist)"
+    )
+    with pytest.raises(rrp_pin.InvalidValueError) as raised:
+        check_output_path("dangling")
+    assert str(raised.value) == (
+        f"--out = 'dangling': {expected} (it is a symbolic link to "
+        f"{tmp_path / 'nowhere'}, which does not exist)"
+    )
+    with staged_output(tmp_path / "link") as staging:  # a link to a folder: the folder is written
+        (staging / "a.txt").write_text("a")
+    assert (tmp_path / "link").is_symlink()
+    assert (tmp_path / "real" / "a.txt").read_text() == "a"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["dangling", "link", "loop", "real"]
+
+
+def test_a_file_is_not_a_folder(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "out").write_text("a file")
+    with pytest.raises(rrp_pin.InvalidValueError) as raised:
+        check_output_path("out")
+    assert str(raised.value) == "--out = 'out': expected a folder (this is a file)"
