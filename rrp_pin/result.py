@@ -8,6 +8,7 @@ shows its case and peaks in Jupyter (Markdown and HTML).
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -210,7 +211,7 @@ class Analysis(SampleMotion):
         """What each motor must deliver (:func:`rrp_pin.design.motor_sizing.size_motors`)."""
         fine = self.fine if self.fine is not None else self
         limits = np.asarray(self.arm.model.velocityLimit, dtype=float)
-        return size_motors(self.joint_names, self, fine, limits)
+        return _without_round_off(size_motors(self.joint_names, self, fine, limits))
 
     @functools.cached_property
     def warnings(self) -> tuple[str, ...]:
@@ -324,3 +325,26 @@ class Analysis(SampleMotion):
 
     def _repr_html_(self) -> str:
         return describe.html(self)
+
+
+def _without_round_off(motors: MotorSizing) -> MotorSizing:
+    """The motors' figures with round-off of zero set to 0 (:func:`describe.round_off`).
+
+    Each kind against its largest over the joints: speeds, efforts (peak and RMS
+    together), powers, and works (net and delivered together). A joint that never moves
+    gets 0 rad/s, not 2e-17, and 0 J.
+    """
+    speed = describe.round_off(motors.peak_speed)
+    effort = float(np.max(motors.peak_effort, initial=0.0))
+    work = float(np.max(np.abs([*motors.energy_j, *motors.positive_work_j]), initial=0.0))
+    share = np.where((speed == 0.0) & np.isfinite(motors.speed_share), 0.0, motors.speed_share)
+    return dataclasses.replace(
+        motors,
+        peak_speed=speed,
+        speed_share=share,
+        peak_effort=describe.round_off(motors.peak_effort, effort),
+        rms_effort=describe.round_off(motors.rms_effort, effort),
+        peak_power_w=describe.round_off(motors.peak_power_w),
+        energy_j=describe.round_off(motors.energy_j, work),
+        positive_work_j=describe.round_off(motors.positive_work_j, work),
+    )

@@ -7,7 +7,13 @@ magnitude and its first time), ``"files"`` (the names written), ``"effort_limits
 (per joint, in use for the sizing; ``null`` for none), ``"task"`` (its duration, the
 rest at each via point and its segments: end points, length and times),
 ``"quasi_static"`` (the verdict: each joint's share and the 1 % speed-up), ``"motors"``
-(what each motor must deliver) and ``"capacity"`` (the weakest force capabilities).
+(what each motor must deliver), ``"capacity"`` (the weakest force capabilities),
+``"tip_frame"``, ``"robot"`` (the URDF's robot name, ``"rrp"`` for the RRP arm),
+``"sizing"`` (the limiting joint, the margin and when, the smallest payload capacity)
+and ``"warnings"`` (every warning line, as printed after ``warning:``).
+
+A peak of an effort that is zero everywhere has ``"time_s": null``; numbers that are
+round-off of zero are 0 (:func:`rrp_pin.describe.round_off`).
 """
 
 from __future__ import annotations
@@ -15,10 +21,12 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
 from rrp_pin.config import case_as_config
+from rrp_pin.describe import round_off
 from rrp_pin.motion.task import Task
 from rrp_pin.result import DYNAMIC_PARTS, PARTS, Analysis
 
@@ -27,9 +35,12 @@ __all__ = [
     "capacity_data",
     "motor_data",
     "quasi_static_data",
+    "robot_name",
+    "sizing_data",
     "summary_data",
     "summary_json",
     "task_data",
+    "tip_frame",
 ]
 
 SUMMARY_JSON = "summary.json"
@@ -46,9 +57,10 @@ def summary_data(analysis: Analysis, files: Sequence[str]) -> dict[str, object]:
     files
         Names of the files written into the output folder.
     """
-    peaks: dict[str, dict[str, dict[str, float]]] = {p: {} for p in (*PARTS, *DYNAMIC_PARTS)}
+    peaks: dict[str, dict[str, dict[str, float | None]]] = {p: {} for p in (*PARTS, *DYNAMIC_PARTS)}
     for peak in analysis.peaks():
-        peaks[peak.part][peak.joint] = {"value": peak.value, "time_s": peak.time_s}
+        when = None if peak.zero else peak.time_s
+        peaks[peak.part][peak.joint] = {"value": peak.value, "time_s": when}
     limits = analysis.sizing.effort_limits
     return {
         "case": case_as_config(analysis.case, analysis.task),
@@ -63,6 +75,52 @@ def summary_data(analysis: Analysis, files: Sequence[str]) -> dict[str, object]:
         "quasi_static": quasi_static_data(analysis),
         "motors": motor_data(analysis),
         "capacity": capacity_data(analysis),
+        "tip_frame": tip_frame(analysis),
+        "robot": robot_name(analysis),
+        "sizing": sizing_data(analysis),
+        "warnings": list(analysis.warnings),
+    }
+
+
+def tip_frame(analysis: Analysis) -> str:
+    """The frame that follows the path: ``"tip"`` for the RRP arm, else the robot's."""
+    arm = analysis.arm
+    return getattr(arm, "tip_frame", None) or arm.model.frames[arm.tip_frame_id].name
+
+
+def robot_name(analysis: Analysis) -> str:
+    """``"rrp"`` for the RRP arm; a robot's URDF name (``<robot name>``, else its spec's)."""
+    if analysis.is_rrp:
+        return "rrp"
+    arm = analysis.arm
+    return str(arm.full_model.name or Path(arm.spec.name).stem)
+
+
+def sizing_data(analysis: Analysis) -> dict[str, object]:
+    """The sizing's answer over the whole motion (CONTRACT, "summary.json, more keys").
+
+    ``"limiting_joint"`` (the joint with the largest utilisation ``|total| / limit`` over
+    every sample), ``"margin"`` (1 - that utilisation: negative over a limit), ``"time_s"``
+    (its first sample) and ``"payload_capacity_kg"`` (the smallest over the motion: the
+    largest extra tip mass held at every sample). ``null`` where no joint has a limit
+    (and for an unlimited payload).
+    """
+    sizing = analysis.sizing
+    utilisation = sizing.utilisation
+    payload = _number(float(np.min(sizing.payload_kg)))
+    if np.all(np.isnan(utilisation)):
+        return {
+            "limiting_joint": None,
+            "margin": None,
+            "time_s": None,
+            "payload_capacity_kg": payload,
+        }
+    i, j = np.unravel_index(int(np.nanargmax(utilisation)), utilisation.shape)
+    return {
+        "limiting_joint": analysis.joint_names[j],
+        "margin": float(1.0 - utilisation[i, j]),
+        "time_s": float(analysis.t_s[i]),
+        "payload_capacity_kg": payload,
     }
 
 
@@ -154,8 +212,8 @@ def task_data(task: Task) -> dict[str, object]:
         segments.append(
             {
                 "number": segment.number,
-                "from_m": segment.path.start_m.tolist(),
-                "to_m": segment.path.end_m.tolist(),
+                "from_m": round_off(segment.path.start_m).tolist(),
+                "to_m": round_off(segment.path.end_m).tolist(),
                 "length_m": segment.path.length_m,
                 "start_s": start,
                 "t1_s": t1,

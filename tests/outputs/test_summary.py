@@ -29,7 +29,11 @@ def test_peaks_are_the_tables_largest_magnitudes(seed_out):
         for joint, peak in joints.items():
             column = table[f"{part}_{joint}_{'N' if joint == 's3' else 'Nm'}"]
             i = int(np.argmax(np.abs(column)))
-            assert peak == {"value": column[i], "time_s": table["t_s"][i]}
+            if np.all(column == 0.0):  # zero everywhere (theta1's gravity): no time
+                assert peak == {"value": 0.0, "time_s": None}
+            else:
+                assert peak == {"value": column[i], "time_s": table["t_s"][i]}
+    assert summary["peaks"]["gravity"]["theta1"]["time_s"] is None
 
 
 def test_files_are_what_the_folder_holds(seed_out):
@@ -135,3 +139,85 @@ def test_the_weakest_capabilities_are_the_tables_minima(seed_out):
     assert summary["safety_factor_min"] == pytest.approx(
         np.min(table["capacity_along_force_N"]) / np.linalg.norm(force)
     )
+
+
+def _payload_by_bisection(jac: np.ndarray, total: np.ndarray, limits: np.ndarray) -> float:
+    """The largest extra tip mass [kg] held: 80 halvings of [0, 1e4] kg, efforts checked."""
+    weight = -jac.T @ np.array([0.0, 0.0, -9.81])  # the efforts of 1 kg at the tip
+    lo, hi = 0.0, 1e4
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if np.all(np.abs(total + mid * weight) <= limits) else (lo, mid)
+    return lo
+
+
+def test_the_sizing_answer_is_the_tables_largest_utilisation_and_smallest_payload(seed_out):
+    from rrp_pin.model import kinematics
+
+    summary = json.loads((seed_out / "summary.json").read_text())
+    assert (summary["tip_frame"], summary["robot"], summary["warnings"]) == ("tip", "rrp", [])
+    table = _table(seed_out)
+    limits = np.array([20.0, 20.0, 100.0])  # the seed URDF's
+    totals = np.column_stack(
+        [table["total_theta1_Nm"], table["total_theta2_Nm"], table["total_s3_N"]]
+    )
+    utilisation = np.abs(totals) / limits
+    i, j = np.unravel_index(np.argmax(utilisation), utilisation.shape)
+    sizing = summary["sizing"]
+    assert set(sizing) == {"limiting_joint", "margin", "time_s", "payload_capacity_kg"}
+    assert sizing["limiting_joint"] == summary["joints"][j] == "s3"
+    assert sizing["margin"] == pytest.approx(1 - utilisation[i, j], rel=1e-12)
+    assert sizing["time_s"] == table["t_s"][i]
+    q = np.column_stack([table["theta1_rad"], table["theta2_rad"], table["s3_m"]])
+    jacobians = kinematics.tip_jacobian(q)
+    payloads = [_payload_by_bisection(jacobians[k], totals[k], limits) for k in range(len(q))]
+    assert sizing["payload_capacity_kg"] == pytest.approx(min(payloads), rel=1e-9)
+
+
+def test_a_robots_summary_names_it_and_its_tip_and_carries_the_warnings():
+    import re
+    from pathlib import Path
+
+    from rrp_pin.outputs.summary import summary_data
+
+    config = Path(__file__).resolve().parents[2] / "docs" / "examples" / "ur5.toml"
+    analysis = rrp_pin.analyze(config)
+    summary = json.loads(json.dumps(summary_data(analysis, []), allow_nan=False))
+    (name,) = re.findall(r'<robot\s+name="([^"]+)"', analysis.arm.urdf)
+    assert (summary["robot"], summary["tip_frame"]) == (name, "tool0")
+    assert summary["warnings"] == list(analysis.warnings)
+    assert any("leaves out wrist_2_joint" in line for line in summary["warnings"])
+    # the base joint's total is round-off of zero: 0, with no time
+    assert summary["peaks"]["total"]["shoulder_pan_joint"] == {"value": 0.0, "time_s": None}
+    verdict = summary["quasi_static"]
+    assert "wrist_2_joint" not in verdict["share"]
+    assert "wrist_2_joint" in verdict["unloaded_but_moved"]
+    # wrist_3 never turns: its motor figures are 0, not 1e-17 rad/s or 1e-20 J
+    wrist_3 = summary["motors"]["wrist_3_joint"]
+    assert np.max(np.abs(analysis.joint_velocity[:, 5])) < 1e-12
+    for key in ("peak_speed", "speed_share", "peak_power_w", "energy_j", "positive_work_j"):
+        assert wrist_3[key] == 0.0, key
+    assert wrist_3["rms_effort"] > 1e-3  # it still holds its own inertia: not zeroed
+    # the sizing block by hand from the limits and the totals
+    limits = np.asarray(analysis.arm.model.effortLimit, dtype=float)
+    utilisation = np.abs(analysis.total) / limits
+    i, j = np.unravel_index(np.argmax(utilisation), utilisation.shape)
+    assert summary["sizing"]["limiting_joint"] == analysis.joint_names[j]
+    assert summary["sizing"]["margin"] == pytest.approx(1 - utilisation[i, j], rel=1e-12)
+
+
+def test_without_any_effort_limit_the_sizing_answer_is_null():
+    from types import SimpleNamespace
+
+    from rrp_pin.design.sizing import Sizing
+    from rrp_pin.outputs.summary import sizing_data
+
+    nan = np.full((3, 1), np.nan)
+    sizing = Sizing(("j",), np.array([np.inf]), nan, nan, np.full(3, np.inf), np.full(3, -1))
+    stub = SimpleNamespace(sizing=sizing, joint_names=("j",), t_s=np.arange(3.0))
+    assert sizing_data(stub) == {
+        "limiting_joint": None,
+        "margin": None,
+        "time_s": None,
+        "payload_capacity_kg": None,
+    }
