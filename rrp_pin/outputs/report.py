@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from rrp_pin._markdown import fixed, inert, name, table, vec
-from rrp_pin.describe import effort_decimals, effort_symbol, peak_values, when
+from rrp_pin.describe import effort_decimals, effort_symbol, peak_values, round_off, when
 from rrp_pin.model.params import ArmParams
 from rrp_pin.outputs.equations_page import equations_section
 from rrp_pin.outputs.plots import PLOT_FILES
@@ -91,9 +91,9 @@ def _case_section(analysis: Analysis) -> list[str]:
     rows += [
         ("tip force F (world axes, on the arm)", vec(case.force_world), "N"),
         ("gravity g", vec(case.gravity_world), "m/s²"),
-        ("path start P0", vec(points[0], 1e3), "mm"),
-        *((f"via point P{k}", vec(p, 1e3), "mm") for k, p in enumerate(points[1:-1], 1)),
-        (f"path end P{len(points) - 1}", vec(points[-1], 1e3), "mm"),
+        ("path start P0", vec(round_off(points[0]), 1e3), "mm"),
+        *((f"via point P{k}", vec(round_off(p), 1e3), "mm") for k, p in enumerate(points[1:-1], 1)),
+        (f"path end P{len(points) - 1}", vec(round_off(points[-1]), 1e3), "mm"),
         ("path length", f"{1e3 * task.length_m:.6g}", "mm"),
         ("v_max, a_max", f"{1e3 * case.v_max_mps:.6g}, {1e3 * case.a_max_mps2:.6g}", "mm/s, mm/s²"),
     ]
@@ -132,8 +132,8 @@ def _segments_section(analysis: Analysis) -> list[str]:
         rows.append(
             [
                 segment.number,
-                vec(path.start_m, 1e3),
-                vec(path.end_m, 1e3),
+                vec(round_off(path.start_m), 1e3),
+                vec(round_off(path.end_m), 1e3),
                 f"{1e3 * path.length_m:.6g}",
                 f"{start:.4f}",
                 f"{start + profile.t1_s:.4f}",

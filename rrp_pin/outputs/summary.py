@@ -63,7 +63,7 @@ def summary_data(analysis: Analysis, files: Sequence[str]) -> dict[str, object]:
         peaks[peak.part][peak.joint] = {"value": peak.value, "time_s": when}
     limits = analysis.sizing.effort_limits
     return {
-        "case": case_as_config(analysis.case, analysis.task),
+        "case": _case(analysis),
         "joints": list(analysis.joint_names),
         "peaks": peaks,
         "files": list(files),
@@ -80,6 +80,22 @@ def summary_data(analysis: Analysis, files: Sequence[str]) -> dict[str, object]:
         "sizing": sizing_data(analysis),
         "warnings": list(analysis.warnings),
     }
+
+
+def _case(analysis: Analysis) -> dict[str, object]:
+    """The case as config tables, its path's points without round-off of zero.
+
+    A start from a robot's forward kinematics can have ``-2.7e-16`` m for 0.
+    """
+    case = case_as_config(analysis.case, analysis.task)
+    path = case.get("path")
+    if isinstance(path, dict):
+        for key in ("start", "end"):
+            if path.get(key) is not None:
+                path[key] = round_off(path[key]).tolist()
+        if path.get("via"):
+            path["via"] = [round_off(point).tolist() for point in path["via"]]
+    return case
 
 
 def tip_frame(analysis: Analysis) -> str:

@@ -221,3 +221,23 @@ def test_without_any_effort_limit_the_sizing_answer_is_null():
         "time_s": None,
         "payload_capacity_kg": None,
     }
+
+
+def test_a_start_from_forward_kinematics_has_no_round_off_in_the_summary_or_the_report():
+    from pathlib import Path
+
+    from rrp_pin.outputs.report import report_markdown
+    from rrp_pin.outputs.summary import summary_data
+
+    config = Path(__file__).resolve().parents[2] / "docs" / "examples" / "panda.toml"
+    analysis = rrp_pin.analyze(config)
+    start = analysis.task.points_m[0]
+    assert 0 < abs(start[1]) < 1e-12  # the Panda's q_start puts the hand at y = 0, but for FK
+    summary = summary_data(analysis, [])
+    assert summary["case"]["path"]["start"] == [start[0], 0.0, start[2]]
+    assert summary["task"]["segments"][0]["from_m"] == [start[0], 0.0, start[2]]
+    x, z = (f"{1e3 * c:.6g}" for c in (start[0], start[2]))
+    report = report_markdown(analysis)
+    assert f"| path start P0 | ({x}, 0, {z}) | mm |" in report
+    assert f"| 1 | ({x}, 0, {z}) | (450, 150, 350) |" in report
+    assert "e-1" not in report
