@@ -8,7 +8,9 @@ the figures get. It runs with no network (every host name fails to resolve),
 no GPU (SwiftShader WebGL) and a fresh profile, so a still depends on the file alone. It
 is driven over its DevTools pipe (:mod:`rrp_pin.outputs.devtools`): :func:`launch_browser`
 starts it early, so that it is up by the time the scene is written; a still is taken once
-the page says its animation is paused at the wanted time and two frames are drawn.
+the page says its animation is paused at the wanted time and two frames are drawn. The
+pages and the profile live in the browser's work folder, which nothing outlives (see
+:mod:`rrp_pin.outputs.devtools`).
 """
 
 from __future__ import annotations
@@ -16,8 +18,8 @@ from __future__ import annotations
 import base64
 import os
 import shutil
-import tempfile
 import threading
+import uuid
 from pathlib import Path
 
 from rrp_pin.errors import RenderError
@@ -82,7 +84,12 @@ _TWO_FRAMES = "new Promise(r => requestAnimationFrame(() => requestAnimationFram
 
 
 def find_chromium() -> Path | None:
-    """The Chromium executable to use, or ``None`` if there is none."""
+    """The Chromium executable to use, or ``None`` if there is none.
+
+    ``$RRP_PIN_CHROMIUM`` (:data:`CHROMIUM_ENV`) when it is set, a path or a name on
+    ``PATH`` (``None`` if it names no executable), else the first of the usual names on
+    ``PATH``.
+    """
     named = os.environ.get(CHROMIUM_ENV)
     if named:
         found = shutil.which(named)
@@ -92,6 +99,21 @@ def find_chromium() -> Path | None:
         if found:
             return Path(found)
     return None
+
+
+def _chromium_or_error() -> Path:
+    """:func:`find_chromium`, or the error that says why there is none."""
+    found = find_chromium()
+    if found is not None:
+        return found
+    named = os.environ.get(CHROMIUM_ENV)
+    if named:
+        raise RenderError(
+            f"{CHROMIUM_ENV}={named} is not an executable file or a command on PATH; "
+            "point it at a Chrome or Chromium, or unset it to use chromium-headless-shell "
+            "or chromium from PATH"
+        )
+    raise RenderError(_NOT_FOUND)
 
 
 def launch_browser(
@@ -113,10 +135,7 @@ def launch_browser(
     RenderError
         If there is no Chromium or it does not start.
     """
-    chromium = chromium or find_chromium()
-    if chromium is None:
-        raise RenderError(_NOT_FOUND)
-    return Browser(Devtools(chromium, _FLAGS), size_px, warm=warm)
+    return Browser(Devtools(chromium or _chromium_or_error(), _FLAGS), size_px, warm=warm)
 
 
 class StillJob:
@@ -124,6 +143,7 @@ class StillJob:
 
     Made by :func:`start_still`. Use it as a context manager (or call :meth:`close`) so
     that a browser it started is stopped and its files removed even if the caller fails.
+    Its page is written into the browser's work folder.
     """
 
     def __init__(
@@ -139,13 +159,16 @@ class StillJob:
         self._browser = browser
         self._owns_browser = owns_browser
         self._png_path = Path(png_path)
-        self._work = tempfile.TemporaryDirectory(prefix="rrp-pin-still-")
         self._still_js = _STILL_JS.format(time_s=float(time_s), ready=_READY)
         self._commands = commands_of(page)
-        self._page = Path(self._work.name) / "still.html"
+        self._page = browser.devtools.work / f"still-{uuid.uuid4().hex}.html"
         still = "<script>" + self._still_js + "</script>"
         page = synchronous_page(page, self._commands).replace("</body>", still + "</body>", 1)
-        self._page.write_text(page, encoding="utf-8")
+        try:
+            self._page.write_text(page, encoding="utf-8")
+        except OSError as error:
+            self.close()
+            raise RenderError(f"cannot write the page for the still: {error}") from None
         self._size_px = size_px
         self._picture: bytes | None = None
         self._error: RenderError | None = None
@@ -168,7 +191,8 @@ class StillJob:
                 lambda e: (
                     e.get("sessionId") == session
                     and e.get("method") == "Runtime.consoleAPICalled"
-                    and e["params"]["args"][:1] == [{"type": "string", "value": _READY}]
+                    and e.get("params", {}).get("args", [])[:1]
+                    == [{"type": "string", "value": _READY}]
                 )
             )
             devtools.call(
@@ -205,12 +229,12 @@ class StillJob:
             self.close()
 
     def close(self) -> None:
-        """Stop a browser this job started, and remove the job's files."""
+        """Stop a browser this job started, and remove the job's page."""
         if self._owns_browser:
             self._browser.close()
             self._owns_browser = False
         self._thread = None
-        self._work.cleanup()
+        self._page.unlink(missing_ok=True)
 
     def __enter__(self) -> StillJob:
         return self
@@ -253,9 +277,7 @@ def start_still(
     """
     owns = browser is None
     if owns:
-        chromium = chromium or find_chromium()
-        if chromium is None:
-            raise RenderError(_NOT_FOUND)
+        chromium = chromium or _chromium_or_error()
     page = Path(html_path).read_text(encoding="utf-8")
     if "</body>" not in page:
         raise RenderError(f"{html_path} is not an HTML page with a body")

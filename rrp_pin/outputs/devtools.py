@@ -4,14 +4,25 @@ Chromium reads commands on its file descriptor 3 and writes replies and events o
 JSON messages ended by a NUL byte. A reader thread dispatches replies to the callers that
 wait for them (by ``id``) and keeps events for :meth:`Devtools.wait_event`. Started early,
 the browser comes up while the caller does other work (about 0.6 s here).
+
+Nothing of a browser outlives it in the temp folder, however the run ends. Each browser
+has one work folder, ``$TMPDIR/rrp-pin-<pid>-*`` (``<pid>`` that of the process that
+started it), which holds its profile, the pages it is shown and Chromium's own
+``TMPDIR``. :meth:`Devtools.close` asks Chromium to close, so that it cleans up, and
+removes the folder. Chromium is started by a small ``sh`` that outlives this process:
+when this process dies (SIGTERM, ``kill -9``), the pipe closes, Chromium exits, and the
+``sh`` removes the folder. Folders left when even that could not run (the ``sh`` killed
+too, a power cut) are removed by the next browser started (:func:`remove_stale_folders`).
 """
 
 from __future__ import annotations
 
 import contextlib
-import fcntl
 import json
 import os
+import re
+import secrets
+import shutil
 import signal
 import subprocess
 import tempfile
@@ -21,10 +32,84 @@ from pathlib import Path
 
 from rrp_pin.errors import RenderError
 
-__all__ = ["Devtools"]
+__all__ = ["FOLDER_PREFIX", "Devtools", "remove_stale_folders"]
 
-_COMMANDS_FD = 3
-_EVENTS_FD = 4
+FOLDER_PREFIX = "rrp-pin-"
+"""Start of the name of every work folder this package makes in the temp folder."""
+
+_FOLDER = re.compile(rf"{FOLDER_PREFIX}([1-9][0-9]{{0,9}})-[A-Za-z0-9_]+")
+_CLOSE_GRACE_S = 2.0
+# Puts the pipe on Chromium's fds 3 and 4 (given as this sh's stdin and stdout), keeps no
+# copy of them (so that Chromium and the reader see the pipe close), waits for Chromium,
+# and removes the work folder if the process that started it is gone (else that process
+# removes it); exits with Chromium's status.
+_KEEPER = """owner=$1 work=$2
+shift 2
+exec 3<&0 4>&1 </dev/null >/dev/null
+"$@" &
+exec 3<&- 4>&-
+wait $!
+status=$?
+kill -0 "$owner" 2>/dev/null || rm -rf -- "$work"
+exit $status
+"""
+
+
+def _is_dead(pid: int) -> bool:
+    """Whether no process has this pid (a process of another user is alive)."""
+    if pid == os.getpid():
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except (OSError, OverflowError):
+        return False
+    return False
+
+
+def remove_stale_folders(temp_dir: Path | None = None) -> list[Path]:
+    """Remove the work folders of processes that are gone.
+
+    Only folders named ``rrp-pin-<pid>-*`` (:data:`FOLDER_PREFIX`), owned by this user,
+    whose ``<pid>`` is not a running process. Each is first renamed to a name with this
+    process's pid, so that of several runs sweeping at once one removes it and the others
+    leave it (and a sweep cut short is finished by the next).
+
+    Parameters
+    ----------
+    temp_dir
+        The folder to sweep; :func:`tempfile.gettempdir` when omitted.
+
+    Returns
+    -------
+    list of Path
+        The folders removed, by their names before the sweep.
+    """
+    if os.name != "posix":  # os.kill(pid, 0) is not a probe elsewhere
+        return []
+    folder = Path(temp_dir) if temp_dir is not None else Path(tempfile.gettempdir())
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return []
+    removed = []
+    for entry in entries:
+        match = _FOLDER.fullmatch(entry.name)
+        if match is None or not _is_dead(int(match[1])):
+            continue
+        claimed = folder / f"{FOLDER_PREFIX}{os.getpid()}-stale{secrets.token_hex(6)}"
+        try:
+            if not entry.is_dir(follow_symlinks=False):
+                continue
+            if entry.stat(follow_symlinks=False).st_uid != os.getuid():
+                continue
+            os.rename(entry.path, claimed)
+        except OSError:  # gone meanwhile (another run took it), or not ours to move
+            continue
+        shutil.rmtree(claimed, ignore_errors=True)
+        removed.append(Path(entry.path))
+    return removed
 
 
 class Devtools:
@@ -36,6 +121,14 @@ class Devtools:
         The executable.
     flags
         Command-line flags (headless, no network, ...); a fresh profile is added.
+    temp_dir
+        Where the work folder goes (and which folder is swept of stale ones, see
+        :func:`remove_stale_folders`); :func:`tempfile.gettempdir` when omitted.
+
+    Attributes
+    ----------
+    work : Path
+        The browser's work folder, removed by :meth:`close`: pages to show go here.
 
     Raises
     ------
@@ -43,51 +136,59 @@ class Devtools:
         If Chromium cannot be started.
     """
 
-    def __init__(self, chromium: Path, flags: Sequence[str]) -> None:
+    def __init__(
+        self, chromium: Path, flags: Sequence[str], *, temp_dir: Path | None = None
+    ) -> None:
         self.chromium = chromium
-        self._work = tempfile.TemporaryDirectory(
-            prefix="rrp-pin-chromium-", ignore_cleanup_errors=True
-        )
-        self._errors = (Path(self._work.name) / "stderr.txt").open("w+", encoding="utf-8")
-        commands_read, commands_write = os.pipe()
-        events_read, events_write = os.pipe()
-
-        def on_fds() -> None:  # in the child, before exec: the pipe ends on fds 3 and 4
-            high = [fcntl.fcntl(fd, fcntl.F_DUPFD, 10) for fd in (commands_read, events_write)]
-            os.dup2(high[0], _COMMANDS_FD)
-            os.dup2(high[1], _EVENTS_FD)
-
-        command = [
-            str(chromium),
-            *flags,
-            f"--user-data-dir={Path(self._work.name) / 'profile'}",
-            "--remote-debugging-pipe",
-            "about:blank",
-        ]
-        try:
-            self._process: subprocess.Popen[bytes] | None = subprocess.Popen(
-                command,
-                stdin=subprocess.DEVNULL,
-                stdout=subprocess.DEVNULL,
-                stderr=self._errors,
-                pass_fds=(_COMMANDS_FD, _EVENTS_FD),
-                preexec_fn=on_fds,
-                start_new_session=True,
-            )
-        except OSError as error:
-            self._cleanup()
-            raise RenderError(f"{chromium} did not run: {error}") from None
-        finally:
-            os.close(commands_read)
-            os.close(events_write)
-        self._out = os.fdopen(commands_write, "wb", buffering=0)
-        self._in = os.fdopen(events_read, "rb", buffering=0)
+        if not (os.path.isfile(chromium) and os.access(chromium, os.X_OK)):
+            raise RenderError(f"{chromium} did not run: it is not an executable file")
+        remove_stale_folders(temp_dir)
+        self.work = Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-", dir=temp_dir))
+        (self.work / "tmp").mkdir()
+        self._errors = (self.work / "stderr.txt").open("w+", encoding="utf-8")
         self._lock = threading.Condition()
         self._replies: dict[int, dict] = {}
         self._events: list[dict] = []
         self._next_id = 0
-        self._closed = False
-        self._reader = threading.Thread(target=self._read, name="rrp-pin-devtools", daemon=True)
+        self._closed = False  # the pipe from Chromium is closed: no more replies
+        self._stopped = False  # close() was called
+        self._write_lock = threading.Lock()
+        command = [
+            "/bin/sh",
+            "-c",
+            _KEEPER,
+            "rrp-pin-chromium",
+            str(os.getpid()),
+            str(self.work),
+            str(chromium),
+            *flags,
+            f"--user-data-dir={self.work / 'profile'}",
+            "--remote-debugging-pipe",
+            "about:blank",
+        ]
+        commands_read, commands_write = os.pipe()
+        events_read, events_write = os.pipe()
+        try:
+            self._process = subprocess.Popen(
+                command,
+                stdin=commands_read,
+                stdout=events_write,
+                stderr=self._errors,
+                env={**os.environ, "TMPDIR": str(self.work / "tmp")},
+                start_new_session=True,
+            )
+        except OSError as error:
+            os.close(commands_write)
+            os.close(events_read)
+            self._remove_work()
+            raise RenderError(f"{chromium} did not run: {error}") from None
+        finally:
+            os.close(commands_read)
+            os.close(events_write)
+        self._out: int | None = commands_write
+        self._reader = threading.Thread(
+            target=self._read, args=(events_read,), name="rrp-pin-devtools", daemon=True
+        )
         self._reader.start()
 
     def call(
@@ -104,16 +205,7 @@ class Devtools:
         RenderError
             If Chromium answers with an error, exits, or takes longer than ``timeout_s``.
         """
-        with self._lock:
-            self._next_id += 1
-            ident = self._next_id
-        message = {"id": ident, "method": method, "params": params or {}}
-        if session is not None:
-            message["sessionId"] = session
-        try:
-            self._out.write(json.dumps(message).encode("utf-8") + b"\0")
-        except (BrokenPipeError, ValueError):
-            raise self.failure() from None
+        ident = self._send(method, params, session)
         with self._lock:
             if not self._lock.wait_for(lambda: ident in self._replies or self._closed, timeout_s):
                 raise RenderError(f"{self.chromium} took over {timeout_s:g} s ({method})")
@@ -123,6 +215,26 @@ class Devtools:
         if "error" in reply:
             raise RenderError(f"{self.chromium}: {method} failed: {reply['error'].get('message')}")
         return reply.get("result", {})
+
+    def _send(self, method: str, params: dict | None, session: str | None) -> int:
+        """Write one command whole (under the write lock); its id."""
+        with self._lock:
+            self._next_id += 1
+            ident = self._next_id
+        message = {"id": ident, "method": method, "params": params or {}}
+        if session is not None:
+            message["sessionId"] = session
+        data = memoryview(json.dumps(message).encode("utf-8") + b"\0")
+        with self._write_lock:
+            out, sent = self._out, self._out is not None  # else stopped
+            try:
+                while out is not None and data:
+                    data = data[os.write(out, data) :]
+            except OSError:  # Chromium closed its end
+                sent = False
+        if not sent:
+            raise self.failure()
+        return ident
 
     def wait_event(self, matches: Callable[[dict], bool], timeout_s: float = 60.0) -> dict:
         """Wait for (and consume) the first event for which ``matches`` is true.
@@ -147,50 +259,76 @@ class Devtools:
 
     def failure(self) -> RenderError:
         """The error for a Chromium that went away: its exit status and last message."""
-        code = self._process.wait() if self._process is not None else None
+        if self._stopped:
+            return RenderError(f"{self.chromium} was stopped before the picture was made")
+        try:
+            code: int | str = self._process.wait(_CLOSE_GRACE_S)
+        except subprocess.TimeoutExpired:
+            code = "its pipe"  # it closed the pipe but runs on
         try:
             self._errors.seek(0)
             last = (self._errors.read().strip().splitlines() or ["no message"])[-1]
-        except (ValueError, OSError):  # closed meanwhile: the browser was stopped on purpose
+        except (ValueError, OSError):  # closed meanwhile: the browser was stopped
             last = "stopped"
         return RenderError(f"{self.chromium} exited {code} without a picture: {last}")
 
     def close(self) -> None:
-        """Stop Chromium (its whole process group, at once) and remove its profile."""
-        if self._process is not None:
-            if self._process.poll() is None:
-                with contextlib.suppress(ProcessLookupError):
-                    os.killpg(self._process.pid, signal.SIGKILL)
-            self._process.wait()
-            self._process = None
-        for stream in ("_out", "_in"):
-            if hasattr(self, stream):
-                getattr(self, stream).close()
-        self._cleanup()
+        """Stop Chromium and remove its work folder (profile, pages, its temp files).
 
-    def _cleanup(self) -> None:
-        self._errors.close()
-        self._work.cleanup()
-
-    def _read(self) -> None:
-        buffer = b""
-        while True:
+        Chromium is asked to close (``Browser.close``, and the end of its command pipe),
+        so that it removes what it made; if it is not gone within 2 s, its process group
+        is killed. The reader thread sees the pipe close and ends. Calling it again does
+        nothing.
+        """
+        if self._stopped:
+            return
+        self._stopped = True
+        if self._write_lock.acquire(timeout=_CLOSE_GRACE_S):  # a writer may be stuck
             try:
-                chunk = self._in.read(1 << 16)
-            except (OSError, ValueError):
-                chunk = b""
-            if not chunk:
-                break
-            buffer += chunk
-            *messages, buffer = buffer.split(b"\0")
+                if self._out is not None:
+                    goodbye = {"id": 0, "method": "Browser.close", "params": {}}
+                    with contextlib.suppress(OSError):
+                        os.write(self._out, json.dumps(goodbye).encode("utf-8") + b"\0")
+                    os.close(self._out)
+                    self._out = None
+            finally:
+                self._write_lock.release()
+        try:
+            self._process.wait(_CLOSE_GRACE_S)
+        except subprocess.TimeoutExpired:  # not reaped yet: the group id is still its own
+            with contextlib.suppress(ProcessLookupError, PermissionError):
+                os.killpg(self._process.pid, signal.SIGKILL)
+            self._process.wait()
+        with self._write_lock:  # a writer unstuck by the kill
+            if self._out is not None:
+                os.close(self._out)
+                self._out = None
+        self._reader.join(_CLOSE_GRACE_S)
+        self._remove_work()
+
+    def _remove_work(self) -> None:
+        self._errors.close()
+        shutil.rmtree(self.work, ignore_errors=True)
+
+    def _read(self, fd: int) -> None:
+        """Dispatch what Chromium writes until it closes the pipe; then close ``fd`` (its own)."""
+        buffer = b""
+        try:
+            while chunk := os.read(fd, 1 << 16):
+                buffer += chunk
+                *messages, buffer = buffer.split(b"\0")
+                with self._lock:
+                    for raw in messages:
+                        message = json.loads(raw)
+                        if "id" in message:
+                            self._replies[message["id"]] = message
+                        else:
+                            self._events.append(message)
+                    self._lock.notify_all()
+        except (OSError, ValueError):  # a broken pipe or message: as if it closed
+            pass
+        finally:
+            os.close(fd)
             with self._lock:
-                for raw in messages:
-                    message = json.loads(raw)
-                    if "id" in message:
-                        self._replies[message["id"]] = message
-                    else:
-                        self._events.append(message)
+                self._closed = True
                 self._lock.notify_all()
-        with self._lock:
-            self._closed = True
-            self._lock.notify_all()

@@ -11,9 +11,7 @@ commands into that tab instead of loading the whole page.
 from __future__ import annotations
 
 import re
-import tempfile
 import threading
-from pathlib import Path
 
 from rrp_pin.errors import RenderError
 from rrp_pin.outputs.devtools import Devtools
@@ -111,7 +109,7 @@ class Browser:
     Parameters
     ----------
     devtools
-        The running Chromium.
+        The running Chromium; the viewer's page goes into its work folder.
     size_px
         The size of the tab [px], that of the still.
     warm
@@ -123,9 +121,8 @@ class Browser:
         self.devtools = devtools
         self.chromium = devtools.chromium
         self.size_px = size_px
-        self._work = tempfile.TemporaryDirectory(prefix="rrp-pin-viewer-")
         self._tab: Tab | None = None
-        self._page = Path(self._work.name) / "viewer.html"
+        self._page = devtools.work / "viewer.html"
         self._thread = threading.Thread(target=self._open, name="rrp-pin-viewer", daemon=True)
         if warm:
             self.open_viewer()
@@ -160,8 +157,7 @@ class Browser:
         return tab if size_px == self.size_px else None
 
     def close(self) -> None:
-        """Stop Chromium and remove the viewer page."""
+        """Stop Chromium and remove its work folder, the viewer page with it."""
         self.devtools.close()
         if self._thread.is_alive():
             self._thread.join(5.0)
-        self._work.cleanup()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import colorsys
+import re
 from pathlib import Path
 
 import numpy as np
@@ -92,10 +93,19 @@ def test_a_page_without_the_arm_has_none_of_its_colours(tmp_path, chromium):
 
 
 def test_find_chromium_honours_the_environment(monkeypatch, tmp_path):
-    monkeypatch.setenv(CHROMIUM_ENV, str(tmp_path / "no-such-browser"))
+    missing = tmp_path / "no-such-browser"
+    monkeypatch.setenv(CHROMIUM_ENV, str(missing))
     assert find_chromium() is None
+    named = rf"^cannot render the scene still: RRP_PIN_CHROMIUM={re.escape(str(missing))} is "
+    with pytest.raises(RenderError, match=named + "not an executable file or a command on PATH"):
+        render_still(tmp_path / "scene.html", tmp_path / "scene.png")
+    with pytest.raises(RenderError, match=named):
+        launch_browser()
+    monkeypatch.delenv(CHROMIUM_ENV)
+    monkeypatch.setenv("PATH", str(tmp_path))
     with pytest.raises(RenderError, match=r"^cannot render the scene still: no Chromium found"):
         render_still(tmp_path / "scene.html", tmp_path / "scene.png")
+    monkeypatch.undo()
     fake = tmp_path / "fake-chromium"
     fake.write_text("#!/bin/sh\necho 'it broke' >&2\nexit 3\n")
     fake.chmod(0o755)

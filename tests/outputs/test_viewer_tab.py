@@ -3,6 +3,7 @@
 import base64
 import json
 import re
+from pathlib import Path
 
 import rrp_pin
 from rrp_pin.outputs.browser import launch_browser, start_still
@@ -79,6 +80,9 @@ class _FakeDevtools:
 
     chromium = "fake"
 
+    def __init__(self, work: Path) -> None:
+        self.work = work
+
     def call(self, method: str, *_args: object, **_kwargs: object) -> dict:
         return {
             "Target.createTarget": {"targetId": "t"},
@@ -92,21 +96,22 @@ class _FakeDevtools:
         pass
 
 
-def test_the_warm_tab_is_taken_once_and_only_for_its_size():
-    same = Browser(_FakeDevtools(), SIZE, warm=True)
+def test_the_warm_tab_is_taken_once_and_only_for_its_size(tmp_path):
+    same = Browser(_FakeDevtools(tmp_path), SIZE, warm=True)
     assert same.take_tab(SIZE) == ("t", "s")
     assert same.take_tab(SIZE) is None
-    other = Browser(_FakeDevtools(), SIZE, warm=True)
+    other = Browser(_FakeDevtools(tmp_path), SIZE, warm=True)
     assert other.take_tab((800, 600)) is None
-    cold = Browser(_FakeDevtools(), SIZE, warm=False)
+    cold = Browser(_FakeDevtools(tmp_path / "cold"), SIZE, warm=False)
     assert cold.take_tab(SIZE) is None
     for browser in (same, other, cold):
         browser.close()
 
 
-def test_a_cold_browser_opens_its_viewer_tab_when_asked_once():
-    browser = Browser(_FakeDevtools(), SIZE, warm=False)
+def test_a_cold_browser_opens_its_viewer_tab_when_asked_once(tmp_path):
+    browser = Browser(_FakeDevtools(tmp_path), SIZE, warm=False)
     browser.open_viewer()
+    assert (tmp_path / "viewer.html").read_text().count("new MeshCat.Viewer(") == 1
     browser.open_viewer()  # already open: nothing more
     assert browser.take_tab(SIZE) == ("t", "s")
     assert browser.take_tab(SIZE) is None
