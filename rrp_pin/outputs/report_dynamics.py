@@ -19,7 +19,9 @@ from rrp_pin.result import Analysis
 __all__ = ["capacity_section", "dynamics_section"]
 
 
-def _share(value: float) -> str:
+def _share(value: float, light: bool) -> str:
+    if light:  # left out of the verdict, as summary.json and the console do
+        return "left out: under 1 % of its limit"
     return "unloaded" if not math.isfinite(value) else f"{100 * value:.2f} %"
 
 
@@ -36,7 +38,7 @@ def dynamics_section(analysis: Analysis) -> list[str]:
                 f"{name(effort_symbol(joint))} ({unit})",
                 fixed(scale * verdict.peak_total[j], decimals),
                 fixed(scale * verdict.peak_inertial[j], decimals),
-                _share(verdict.share[j]),
+                _share(verdict.share[j], joint in verdict.lightly_loaded),
             ]
         )
         limit_share = motors.speed_share[j]
