@@ -504,6 +504,7 @@ def staged_output(
     with _locked(parent / f"{key}.lock", out_dir, wait_s, say):
         _after("locked")
         _recover(parent, target, known, say)
+        _after("recovered")
         previous = _previous_outputs(target, out_dir, known)
         staging = parent / f"{key}.stage-{os.getpid()}"
         os.mkdir(staging)  # 0o777 less the umask, as the folder should be

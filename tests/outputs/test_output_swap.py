@@ -1,0 +1,353 @@
+"""The output folder's swap: killed at every step, two runs at once, Ctrl-C, bad folders.
+
+A child process runs :func:`rrp_pin.outputs.files.staged_output` and dies (``os._exit``,
+as SIGKILL would leave it) right after a chosen step; the folder must then be wholly the
+old run's or wholly the new run's, and the next run must finish or undo what was left.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import io
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+import rrp_pin
+from rrp_pin import cli
+from rrp_pin.outputs import files
+
+OLD = ("envelope.png", "reactions.csv", "report.md", "scene.png")
+NEW = ("motion_profile.png", "reactions.csv", "report.md")
+
+CHILD = """
+import json, os, sys, time
+from pathlib import Path
+from rrp_pin.outputs import files
+
+out, die_at, mode, tag, go = Path(sys.argv[1]), sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5]
+names = sys.argv[6].split(",")
+steps = []
+
+def after(step):
+    steps.append(step)
+    if step == die_at:
+        os._exit(9)
+
+files._after = after
+if mode == "renames":
+    files._exchange = lambda first, second: False
+with files.staged_output(out, wait_s=60) as staging:
+    for name in names:
+        (staging / name).write_text(f"{tag} {name}")
+        after(f"wrote {name}")
+    Path(go + ".inside").write_text(str(os.getpid()))
+    deadline = time.monotonic() + 60
+    while mode == "hold" and not Path(go).exists() and time.monotonic() < deadline:
+        time.sleep(0.02)
+    summary = {"files": [*names, "summary.json"], "tag": tag}
+    (staging / "summary.json").write_text(json.dumps(summary))
+print(json.dumps(steps))
+"""
+
+
+def child(
+    out: Path, tag: str, *, die_at: str = "never", mode: str = "exchange", names=NEW, **popen
+) -> subprocess.Popen[str]:
+    """Start a run into ``out`` writing ``names`` (texts ``"<tag> <name>"``)."""
+    go = out.parent.parent / f"go-{tag}"
+    args = [str(out), die_at, mode, tag, str(go), ",".join(names)]
+    return subprocess.Popen(
+        [sys.executable, "-c", CHILD, *args], text=True, stdout=subprocess.PIPE, **popen
+    )
+
+
+def earlier_run(out: Path, tag: str = "old", names=OLD) -> None:
+    out.mkdir(parents=True)
+    for name in names:
+        (out / name).write_text(f"{tag} {name}")
+    (out / "summary.json").write_text(json.dumps({"files": [*names, "summary.json"], "tag": tag}))
+
+
+def state(out: Path) -> str:
+    """Whose complete output ``out`` is ("missing" if none; else it says what is there)."""
+    if not out.exists():
+        return "missing"
+    found = {p.name: p.read_text() for p in out.iterdir()}
+    tag = json.loads(found.pop("summary.json", '{"tag": "none"}'))["tag"]
+    names = {"old": OLD}.get(tag, NEW)
+    if found == {name: f"{tag} {name}" for name in names}:
+        return tag
+    return f"mixed: {sorted(found.items())}"
+
+
+def in_process_run(out: Path, tag: str) -> None:
+    with files.staged_output(out, wait_s=5) as staging:
+        for name in NEW:
+            (staging / name).write_text(f"{tag} {name}")
+        (staging / "summary.json").write_text(
+            json.dumps({"files": [*NEW, "summary.json"], "tag": tag})
+        )
+
+
+class _StopHereError(Exception):
+    pass
+
+
+def _steps(tmp_path: Path, mode: str, existing: bool) -> list[str]:
+    out = tmp_path / "dry" / "out"
+    out.parent.mkdir()
+    if existing:
+        earlier_run(out)
+    run = child(out, "new", mode=mode)
+    stdout, _ = run.communicate(timeout=60)
+    assert run.returncode == 0
+    assert state(out) == "new"
+    return json.loads(stdout)
+
+
+WRITING = ["locked", "recovered", *(f"wrote {name}" for name in NEW), "staged"]
+REMOVING = [*(f"removed {name}" for name in OLD), "removed summary.json", "removed the old folder"]
+SWAPS = {
+    "exchange": [*WRITING, "exchanged", "renamed the old folder", *REMOVING],
+    "renames": [*WRITING, "moved the old folder aside", "moved the new folder in", *REMOVING],
+    "new folder": [*WRITING, "renamed"],
+}
+
+
+@pytest.mark.parametrize("swap", SWAPS)
+def test_a_kill_after_any_step_leaves_the_old_or_the_new_and_the_next_run_cleans_up(
+    tmp_path, monkeypatch, swap
+):
+    mode, existing = ("exchange", False) if swap == "new folder" else (swap, True)
+    assert _steps(tmp_path, mode, existing) == SWAPS[swap]  # every step is killed below
+    first_new = {"exchange": "exchanged", "renames": "moved the new folder in"}
+    new_from = SWAPS[swap].index(first_new.get(swap, "renamed"))
+    for number, step in enumerate(SWAPS[swap]):
+        out = tmp_path / str(number) / "out"
+        out.parent.mkdir()
+        if existing:
+            earlier_run(out)
+        run = child(out, "new", die_at=step, mode=mode)
+        run.communicate(timeout=60)
+        assert run.returncode == 9, step
+        seen = state(out)
+        if number >= new_from:
+            assert seen == "new", step
+        elif step == "moved the old folder aside":
+            assert seen == "missing", step  # only where the system cannot exchange folders
+        else:
+            assert seen == ("old" if existing else "missing"), step
+
+        def stop_after_recovery(done: str) -> None:
+            if done == "recovered":
+                raise _StopHereError
+
+        monkeypatch.setattr(files, "_after", stop_after_recovery)
+        with pytest.raises(_StopHereError), files.staged_output(out):
+            pass
+        assert state(out) == ("old" if existing and number < new_from else seen), step
+        assert sorted(p.name for p in out.parent.iterdir()) == (["out"] if out.exists() else [])
+        monkeypatch.undo()
+        in_process_run(out, "next")
+        assert state(out) == "next", step
+        assert sorted(p.name for p in out.parent.iterdir()) == ["out"], step
+
+
+@pytest.mark.parametrize("signal_number", [signal.SIGKILL, signal.SIGTERM])
+def test_a_run_killed_while_writing_leaves_the_old_folder_and_its_staging_goes_next_time(
+    tmp_path, signal_number
+):
+    out = tmp_path / "case" / "out"
+    earlier_run(out)
+    run = child(out, "new", mode="hold")
+    inside = tmp_path / "go-new.inside"
+    deadline = time.monotonic() + 60
+    while not inside.exists() and time.monotonic() < deadline:
+        time.sleep(0.02)
+    legacy = out.parent / ".out.staging-k2j4h5g6"  # what rrp-pin before issue 23 left
+    legacy.mkdir()
+    (legacy / "reactions.csv").write_text("half")
+    run.send_signal(signal_number)
+    run.communicate(timeout=60)
+    assert run.returncode == -signal_number
+    assert state(out) == "old"
+    left = sorted(p.name for p in out.parent.iterdir())
+    assert len(left) == 4, left  # the legacy staging, the lock file, the staging
+    assert left[-1] == "out"
+    in_process_run(out, "next")
+    assert state(out) == "next"
+    assert sorted(p.name for p in out.parent.iterdir()) == ["out"]
+
+
+def test_runs_into_one_new_folder_wait_for_each_other_and_each_ends_cleanly(tmp_path):
+    out = tmp_path / "case" / "out"
+    out.parent.mkdir()
+    logs = {tag: (tmp_path / f"{tag}.err").open("w+") for tag in ("a", "b", "c")}
+    first = child(out, "a", mode="hold", stderr=logs["a"])
+    deadline = time.monotonic() + 60
+    while not (tmp_path / "go-a.inside").exists() and time.monotonic() < deadline:
+        time.sleep(0.02)
+    others = [child(out, tag, stderr=logs[tag]) for tag in ("b", "c")]
+    while time.monotonic() < deadline and not all(
+        (tmp_path / f"{tag}.err").read_text() for tag in ("b", "c")
+    ):
+        time.sleep(0.02)
+    (tmp_path / "go-a").write_text("")
+    for run in (first, *others):
+        run.communicate(timeout=60)
+        assert run.returncode == 0
+    errors = {tag: (tmp_path / f"{tag}.err").read_text() for tag in logs}
+    assert errors["a"] == ""
+    for tag in ("b", "c"):
+        assert errors[tag] == (
+            f"note: waiting for another rrp-pin run (process {first.pid}) writing into {out}\n"
+        )
+    assert state(out) in ("b", "c")
+    assert sorted(p.name for p in out.parent.iterdir()) == ["out"]
+
+
+def test_a_run_that_waits_too_long_stops_with_one_line(tmp_path, monkeypatch):
+    out = tmp_path / "case" / "out"
+    earlier_run(out)
+    holder = child(out, "a", mode="hold")
+    deadline = time.monotonic() + 60
+    while not (tmp_path / "go-a.inside").exists() and time.monotonic() < deadline:
+        time.sleep(0.02)
+    monkeypatch.chdir(out.parent)
+    said = []
+    try:
+        with (
+            pytest.raises(rrp_pin.InvalidValueError) as raised,
+            files.staged_output("out", wait_s=0.3, say=said.append),
+        ):
+            pytest.fail("the body ran")
+    finally:
+        (tmp_path / "go-a").write_text("")
+        holder.communicate(timeout=60)
+    assert str(raised.value) == (
+        "--out = 'out': expected a folder no other run is writing into (another rrp-pin run "
+        f"(process {holder.pid}) has been writing into it for over 0.3 s; let it finish or "
+        "choose another --out)"
+    )
+    assert said == [
+        f"note: waiting for another rrp-pin run (process {holder.pid}) writing into out"
+    ]
+    assert state(out) == "a"
+
+
+def test_ctrl_c_during_the_swap_finishes_it_and_says_so(tmp_path, monkeypatch):
+    out = tmp_path / "out"
+    earlier_run(out)
+
+    def ctrl_c(step: str) -> None:
+        if step == "exchanged":
+            os.kill(os.getpid(), signal.SIGINT)
+
+    monkeypatch.setattr(files, "_after", ctrl_c)
+    with pytest.raises(files.InterruptedAfterWriting) as raised:
+        in_process_run(out, "new")
+    assert str(raised.value) == f"interrupted after {out} was written"
+    assert state(out) == "new"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_ctrl_c_while_writing_leaves_the_old_folder(tmp_path):
+    out = tmp_path / "out"
+    earlier_run(out)
+
+    def interrupted_run() -> None:
+        with files.staged_output(out) as staging:
+            (staging / "reactions.csv").write_text("new")
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        interrupted_run()
+    assert state(out) == "old"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def _command(argv: list[str], cwd: Path) -> tuple[int, str]:
+    stderr = io.StringIO()
+    with contextlib.chdir(cwd), contextlib.redirect_stderr(stderr):
+        status = cli.main(argv, prog="rrp-pin")
+    return status, stderr.getvalue()
+
+
+INTERRUPTS = {
+    "while analysing": (
+        lambda args: KeyboardInterrupt(),
+        "interrupted; nothing was written (out is as it was)",
+    ),
+    "during the swap": (
+        lambda args: files.InterruptedAfterWriting(args.out),
+        "interrupted after the results were written to out",
+    ),
+    "after writing": (
+        lambda args: setattr(args, "written", True) or KeyboardInterrupt(),
+        "interrupted after the results were written to out",
+    ),
+}
+
+
+@pytest.mark.parametrize(("interrupt", "line"), INTERRUPTS.values(), ids=INTERRUPTS.keys())
+def test_the_command_says_truly_what_ctrl_c_left(tmp_path, monkeypatch, interrupt, line):
+    def interrupted(args, *_):
+        raise interrupt(args)
+
+    monkeypatch.setattr(cli, "_analyse_and_write", interrupted)
+    assert _command(["--no-still"], tmp_path) == (1, f"{line}\n")
+
+
+def _without_root_powers() -> None:
+    """In the child: drop root's power to write anywhere (CAP_DAC_OVERRIDE, ..._READ_SEARCH)."""
+    if os.geteuid() == 0:
+        libc = ctypes.CDLL(None, use_errno=True)
+        for capability in (1, 2):
+            if libc.prctl(24, capability, 0, 0, 0) != 0:  # PR_CAPBSET_DROP
+                raise OSError(ctypes.get_errno(), "cannot drop a capability")
+
+
+def test_bad_output_folders_exit_2_with_one_line_before_anything_runs(tmp_path):
+    (tmp_path / "loop").symlink_to("loop")
+    (tmp_path / "dangling").symlink_to("nowhere")
+    (tmp_path / "locked").mkdir(mode=0o555)
+    earlier_run(tmp_path / "read-only")
+    (tmp_path / "read-only").chmod(0o555)
+    writable = "expected a folder that can be created and written to"
+    cases = {
+        "o" * 256: "its name has 256 bytes, and a name has at most 255",
+        "loop": "it is a symbolic link loop (" + str(tmp_path / "loop") + " -> loop)",
+        "dangling": "it is a symbolic link to nowhere, which does not exist",
+        "locked/out": f"{tmp_path / 'locked'} is not writable",
+        "read-only": f"{tmp_path / 'read-only'} is not writable",
+    }
+    for out, reason in cases.items():
+        run = subprocess.run(
+            [sys.executable, "-m", "rrp_pin", "--out", out, "--no-still"],
+            cwd=tmp_path,
+            capture_output=True,
+            text=True,
+            preexec_fn=_without_root_powers,
+            timeout=120,
+        )
+        assert (run.returncode, run.stdout) == (2, ""), out
+        assert run.stderr.startswith(f"error: --out = {repr(out)[:40]}"), out
+        assert run.stderr.endswith(f": {writable} ({reason})\n"), out
+        assert run.stderr.count("\n") == 1, out
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "dangling",
+        "locked",
+        "loop",
+        "read-only",
+    ]
+    assert list((tmp_path / "locked").iterdir()) == []
+    assert state(tmp_path / "read-only") == "old"
