@@ -99,3 +99,39 @@ def test_rrp_seed_payload_at_home_by_hand():
     tau0 = 3 * G * 0.0625 - 15 * 0.125
     assert sizing.payload_kg[0] == pytest.approx((20.0 - tau0) / (G * 0.125), rel=1e-12)
     assert rrp_pin.analyze().joint_names[sizing.payload_joint[0]] == "theta2"
+
+
+def test_one_link_with_a_tip_moment_by_hand(one_link):
+    """The moment is held like gravity: in the bias of the worst direction (issue 23)."""
+    robot = load_robot(one_link)
+    moment, force = np.array([0.0, 3.0, 0.0]), np.array([0.0, 0.0, -10.0])
+    case = rrp_pin.Case(
+        arm=one_link, force_world=tuple(force), moment_world=tuple(moment), start_m=(0.5, 0, 0)
+    )
+    q = np.linspace(-1.0, 1.2, 12)[:, np.newaxis]
+    analysis = rrp_pin.Analysis(
+        case=case,
+        arm=robot,
+        task=case.task(),
+        joint_names=robot.joint_names,
+        prismatic=robot.prismatic,
+        t_s=np.arange(12.0),
+        q=q,
+        p_m=robot.fk(q),
+        gravity=robot.gravity_torques(q, case.gravity_world),
+        force=robot.force_torques(q, force) + robot.moment_torques(q, moment),
+    )
+    angle = q[:, 0]
+    # The joint turns about -y: 3 N·m about +y pushes the angle down, the actuator holds +3.
+    bias = MASS * G * 0.25 * np.cos(angle) + 3.0
+    np.testing.assert_allclose(analysis.bias[:, 0], bias, rtol=1e-12)
+    sizing = size_actuators(analysis)
+    total = bias + 10.0 * LENGTH * np.cos(angle)
+    np.testing.assert_allclose(sizing.utilisation[:, 0], np.abs(total) / LIMIT, rtol=1e-9)
+    np.testing.assert_allclose(
+        sizing.worst_utilisation[:, 0], (np.abs(bias) + 10.0 * LENGTH) / LIMIT, rtol=1e-9
+    )
+    np.testing.assert_allclose(
+        sizing.payload_kg, (LIMIT - total) / (G * LENGTH * np.cos(angle)), rtol=1e-9
+    )
+    sizing.check()
