@@ -8,11 +8,17 @@ that the scene's still, the equations and the tables use the other core meanwhil
 Pinocchio's parallel RNEA (OpenMP) does not survive a fork, so everything the figures
 read that the analysis computes on first use is computed here, before the fork; and a
 child that does not answer within a time limit is stopped and reported.
+
+Ctrl-C reaches the child too (it is in the terminal's process group): the child then
+ends at once and silently, as a plain program would, and leaves the message to this
+process, which cancels the job.
 """
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
+import signal
 import sys
 import traceback
 from pathlib import Path
@@ -28,14 +34,17 @@ __all__ = ["FigureJob", "start_figures"]
 
 
 def _draw(analysis: Analysis, folder: Path, sender: Connection) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_DFL)  # Ctrl-C: end, no traceback (see above)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})  # blocked over the fork
     try:
         write_figures(analysis, folder)
-        sender.send("")
+        message = ""
     except Exception as error:  # sent to the parent, which raises it
         last = traceback.extract_tb(error.__traceback__)[-1]
-        sender.send(f"{type(error).__name__}: {error} ({Path(last.filename).name}:{last.lineno})")
-    finally:
-        sender.close()
+        message = f"{type(error).__name__}: {error} ({Path(last.filename).name}:{last.lineno})"
+    with contextlib.suppress(OSError):  # the parent is gone: nobody to tell
+        sender.send(message)
+    sender.close()
 
 
 def _compute_first(analysis: Analysis) -> None:
@@ -59,8 +68,13 @@ class FigureJob:
         context = multiprocessing.get_context("fork")
         self._receiver, sender = context.Pipe(duplex=False)
         self._process = context.Process(target=_draw, args=(analysis, folder, sender))
-        self._process.start()
-        sender.close()
+        # A Ctrl-C during the fork waits until the child has its own handling of it.
+        blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        try:
+            self._process.start()
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+            sender.close()
 
     def wait(self, timeout_s: float = 300.0) -> None:
         """Wait for the figures.
@@ -83,6 +97,8 @@ class FigureJob:
         self._process.join()
         self._receiver.close()
         code, self._process = self._process.exitcode, None
+        if code is not None and code < 0:  # SIGINT (Ctrl-C), SIGTERM, SIGKILL...
+            self._error = f"the process drawing them was stopped by {signal.Signals(-code).name}"
         if self._error or code != 0:
             raise RuntimeError(f"the figures failed: {self._error or f'exit status {code}'}")
 

@@ -1,5 +1,10 @@
 """Figures drawn in a forked process are the figures drawn here."""
 
+import multiprocessing
+import os
+import signal
+import time
+
 import pytest
 
 import rrp_pin
@@ -28,3 +33,17 @@ def test_a_failure_in_the_child_is_one_line_in_the_parent(tmp_path, seed_arm, mo
     job = start_figures(rrp_pin.analyze(rrp_pin.Case(), seed_arm), tmp_path)
     with pytest.raises(RuntimeError, match=r"^the figures failed: ValueError: no figures today \("):
         job.wait(timeout_s=120)
+
+
+def test_ctrl_c_ends_the_child_without_a_word_on_stderr(tmp_path, seed_arm, capfd):
+    """Ctrl-C reaches the child too; the parent alone says so (in one line, cli.py)."""
+    job = start_figures(rrp_pin.analyze(rrp_pin.Case(), seed_arm), tmp_path)
+    (child,) = multiprocessing.active_children()
+    time.sleep(0.3)  # drawing (or importing matplotlib): a KeyboardInterrupt would print
+    os.kill(child.pid, signal.SIGINT)
+    with pytest.raises(RuntimeError) as failed:
+        job.wait(timeout_s=120)
+    assert capfd.readouterr().err == ""  # no "Process ForkProcess-1:" and traceback
+    assert str(failed.value) == (
+        "the figures failed: the process drawing them was stopped by SIGINT"
+    )
