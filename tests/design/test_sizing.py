@@ -28,7 +28,9 @@ def _analysis(spec: RobotSpec, force=(0.0, 0.0, -10.0), **kwargs) -> rrp_pin.Ana
     needs only poses and efforts.
     """
     robot = load_robot(spec)
-    case = rrp_pin.Case(arm=spec, force_world=force, start_m=(0.5, 0.0, 0.0), **kwargs)
+    case = rrp_pin.Case(
+        arm=spec, force_world=force, start_m=(0.5, 0.0, 0.0), end_m=(0.4, 0.0, 0.3), **kwargs
+    )
     q = np.linspace(-1.0, 1.2, 12)[:, np.newaxis]
     return rrp_pin.Analysis(
         case=case,
@@ -106,7 +108,11 @@ def test_one_link_with_a_tip_moment_by_hand(one_link):
     robot = load_robot(one_link)
     moment, force = np.array([0.0, 3.0, 0.0]), np.array([0.0, 0.0, -10.0])
     case = rrp_pin.Case(
-        arm=one_link, force_world=tuple(force), moment_world=tuple(moment), start_m=(0.5, 0, 0)
+        arm=one_link,
+        force_world=tuple(force),
+        moment_world=tuple(moment),
+        start_m=(0.5, 0.0, 0.0),
+        end_m=(0.4, 0.0, 0.3),  # the samples are set by hand: only the case's loads count
     )
     q = np.linspace(-1.0, 1.2, 12)[:, np.newaxis]
     analysis = rrp_pin.Analysis(
