@@ -65,17 +65,19 @@ MAX_XML_DEPTH = 100
 """Deepest nesting of XML elements (a URDF nests 6 deep; urdfdom's TinyXML recurses)."""
 
 MAX_LINKS = 1000
-"""Most links (and most joints) in a URDF: 7 times example-robot-data's largest (130 links)."""
+"""Most links (and most joints) in a URDF: 7 times example-robot-data's largest (tiago_dual,
+130 links); a chain of 10,000 is refused in half a second instead of crashing Pinocchio."""
 
-MAX_CHAIN_DEPTH = 1000
-"""Most joints from the root to a link: urdfdom's recursive reading (inside Pinocchio)
-parses 3,000 and crashes the process at 4,000 on an 8 MiB stack."""
+MAX_CHAIN_DEPTH = 500
+"""Most joints (fixed ones too) from the root to a link: Pinocchio's recursive reading of the
+tree parses 3,000 and crashes the process at 4,000 on an 8 MiB stack; example-robot-data's
+deepest is 21."""
 
 MAX_LENGTH_M = 1e3
 """Largest length [m]: origins, box, cylinder and sphere sizes, prismatic limits and offsets."""
 
 MAX_ANGLE_RAD = 1e4
-"""Largest angle [rad]: ``rpy``, revolute and continuous limits and mimic offsets."""
+"""Largest angle [rad]: ``rpy``, revolute limits and mimic offsets."""
 
 MAX_MASS_KG = 1e6
 """Largest link mass [kg]."""

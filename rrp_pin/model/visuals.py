@@ -5,10 +5,11 @@ package directory (``<dir>/pkg/rest``) and in the package that holds the URDF (a
 ``pkg`` above it), other paths relative to the URDF's folder. A mesh is read only from
 inside the URDF's folder, a package directory or that package, after symbolic links and
 ``..`` are resolved, only if it is a regular file, and only up to :data:`MAX_MESH_BYTES` a
-file and :data:`MAX_MESHES_BYTES` in all. Pinocchio is given each such file by its resolved
-path, so it opens the file that was checked. Any other mesh is left out of the visuals (its
-link is drawn without it) with a one-line note saying which file and why; if Pinocchio
-still fails, the scene is drawn without the robot's visuals, again with a note.
+file and :data:`MAX_MESHES_BYTES` in all; at most :data:`MAX_VISUALS` visuals are drawn.
+Pinocchio is given each mesh by its resolved path, so it opens the file that was checked.
+Any other mesh is left out of the visuals (its link is drawn without it) with a one-line
+note saying which file and why; if Pinocchio still fails, the scene is drawn without the
+robot's visuals, again with a note.
 """
 
 from __future__ import annotations
@@ -24,13 +25,24 @@ from rrp_pin.model.urdf_check import canonical_text, parse_urdf
 if TYPE_CHECKING:
     import pinocchio
 
-__all__ = ["MAX_MESHES_BYTES", "MAX_MESH_BYTES", "MeshLookup", "find_mesh", "visual_geometry"]
+__all__ = [
+    "MAX_MESHES_BYTES",
+    "MAX_MESH_BYTES",
+    "MAX_VISUALS",
+    "MeshLookup",
+    "find_mesh",
+    "visual_geometry",
+]
 
 MAX_MESH_BYTES = 64 * 2**20
 """Largest mesh file read [bytes]: twice example-robot-data's largest (28 MiB)."""
 
 MAX_MESHES_BYTES = 256 * 2**20
 """Most mesh bytes read for one robot, each file counted once."""
+
+MAX_VISUALS = 2000
+"""Most visual elements drawn (in the URDF's order): 18 times example-robot-data's most
+(tiago_dual, 111); the scene's time grows with each."""
 
 
 class MeshLookup:
@@ -48,16 +60,16 @@ class MeshLookup:
         self.folder = Path(urdf_path).resolve().parent
         self.package_dirs = [Path(d).resolve() for d in package_dirs]
 
-    def _candidates(self, filename: str) -> list[tuple[Path, Path]]:
-        """Each place the file may be, with the folder it must stay in."""
+    def _candidates(self, filename: str) -> list[tuple[Path, tuple[Path, ...]]]:
+        """Each place the file may be, with the folders it must stay in (one of them)."""
         if filename.startswith("package://"):
             rest = filename.removeprefix("package://")
             package, _, inside = rest.partition("/")
             own = [a for a in (self.folder, *self.folder.parents) if a.name == package]
-            return [(d / rest, d) for d in self.package_dirs] + [(a / inside, a) for a in own]
+            return [(d / rest, (d,)) for d in self.package_dirs] + [(a / inside, (a,)) for a in own]
         plain = Path(filename.removeprefix("file://"))
         path = plain if plain.is_absolute() else self.folder / plain
-        return [(path, root) for root in (self.folder, *self.package_dirs)]
+        return [(path, (self.folder, *self.package_dirs))]
 
     def locate(self, filename: str) -> tuple[Path | None, str]:
         """The resolved mesh file and "" if it may be read; else None and why not.
@@ -65,12 +77,12 @@ class MeshLookup:
         The reason completes "mesh <filename> of link <name> ...".
         """
         outside = False
-        for candidate, root in self._candidates(filename):
+        for candidate, roots in self._candidates(filename):
             try:
                 resolved = candidate.resolve()
             except (OSError, RuntimeError):  # a loop of symbolic links, a name too long
                 continue
-            if not resolved.is_relative_to(root):
+            if not any(resolved.is_relative_to(root) for root in roots):
                 outside = True  # not looked at: whether it exists is none of the URDF's business
                 continue
             try:
@@ -105,8 +117,14 @@ def _readable_meshes(text: str, urdf_path: Path, package_dirs: list[Path]) -> tu
     lookup = MeshLookup(urdf_path, package_dirs)
     notes: list[str] = []
     sizes: dict[Path, int] = {}
+    kept = dropped = 0
     for link in root.findall("link"):
         for visual in link.findall("visual"):
+            if kept == MAX_VISUALS:
+                link.remove(visual)
+                dropped += 1
+                continue
+            kept += 1
             mesh = visual.find("geometry/mesh")
             if mesh is None:
                 continue
@@ -119,6 +137,11 @@ def _readable_meshes(text: str, urdf_path: Path, package_dirs: list[Path]) -> tu
                 notes.append(f"mesh {filename} of link {link.get('name')} {why}")
             else:
                 mesh.set("filename", str(found))
+    if dropped:
+        notes.append(
+            f"{dropped} visuals past the first {MAX_VISUALS} are left out; their links are "
+            "drawn without them"
+        )
     return canonical_text(root), notes
 
 

@@ -6,6 +6,8 @@ import pytest
 from independent import ONE_LINK
 
 import rrp_pin
+from rrp_pin.errors import ModelLimitError
+from rrp_pin.model.robot import RobotSpec, load_robot
 from rrp_pin.model.urdf_check import chain_summary, check_urdf, parse_urdf
 
 GOOD = ONE_LINK.format(effort=10)
@@ -62,3 +64,140 @@ def test_the_suggested_tip_is_at_the_end_of_the_longest_chain():
     summary = chain_summary(parse_urdf(tree, "y"))
     assert summary.driven == ("j1", "j2", "j3")
     assert summary.tip == "tool0"  # zz is as deep; a tool's name goes first
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        (
+            '<mass value="2"/>',
+            '<mass value="1e308"/>',
+            r"link arm: mass value='1e308' is 1e\+308 kg, "
+            r"beyond the ±1e\+06 kg rrp-pin accepts$",
+        ),
+        (
+            '<origin xyz="0.25 0 0"/>',
+            '<origin xyz="0.25 -1e5 0"/>',
+            r"link arm: origin xyz='0.25 "
+            r"-1e5 0' is -100000 m, beyond the ±1000 m rrp-pin accepts$",
+        ),
+        ('ixx="1e-3"', 'ixx="1e300"', r"link arm: inertia ixx='1e300' is 1e\+300 kg·m², beyond"),
+        (
+            '<origin xyz="0.5 0 0"/>',
+            '<origin xyz="0.5 0 0" rpy="0 1e20 0"/>',
+            r"joint t: origin rpy='0 1e20 0' is 1e\+20 rad, beyond the ±10000 rad",
+        ),
+        (
+            '<axis xyz="0 -1 0"/>',
+            '<axis xyz="0 -1e308 0"/>',
+            r"joint j: axis xyz='0 -1e308 0' "
+            r"is -1e\+308, beyond the ±1000 rrp-pin accepts$",
+        ),
+        ('effort="10"', 'effort="1e78"', r"joint j: limit effort='1e78' is 1e\+78, beyond"),
+        ('upper="3"', 'upper="1e308"', r"joint j: limit upper='1e308' is 1e\+308 rad, beyond"),
+    ],
+)
+def test_huge_numbers_are_refused_before_numpy_sees_them(old, new, message):
+    assert old in GOOD
+    with pytest.raises(ModelLimitError, match=r"^cannot build a model from arm.urdf: " + message):
+        check_urdf(GOOD.replace(old, new), "arm.urdf")
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        # urdfdom reads none of these, and drops the whole <inertial> without an error.
+        ('<mass value="2"/>', '<mass value="1_0"/>', r"link arm: mass value='1_0' is not a number"),
+        ('<mass value="2"/>', '<mass value="2 "/>', r"link arm: mass value='2 ' is not a number"),
+        ('<mass value="2"/>', '<mass value="2 3"/>', r"link arm: mass value='2 3' is not a number"),
+        ('<mass value="2"/>', '<mass value="0x10"/>', r"link arm: mass value='0x10' is not a"),
+        (
+            '<origin xyz="0.25 0 0"/>',
+            '<origin xyz="0.25&#9;0 0"/>',
+            r"link arm: origin xyz='0.25"
+            r"\\t0 0' is not a number",
+        ),
+        (
+            '<origin xyz="0.5 0 0"/>',
+            '<origin xyz="0.5 0"/>',
+            r"joint t: origin xyz='0.5 0' has "
+            r"2 numbers, not 3",
+        ),
+        (
+            '<link name="tip"/>',
+            '<link name="tip"><visual><geometry><box size="1 1 1"/></geometry>'
+            '<material name="red"><color rgba="255 0 0 1"/></material></visual></link>',
+            r"link tip: color rgba='255 0 0 1' is outside \[0, 1\]",
+        ),
+    ],
+)
+def test_numbers_urdfdom_would_read_otherwise_are_refused(old, new, message):
+    assert old in GOOD
+    with pytest.raises(
+        rrp_pin.ModelBuildError, match=r"^cannot build a model from arm.urdf: " + message
+    ):
+        check_urdf(GOOD.replace(old, new), "arm.urdf")
+
+
+def test_a_dtd_cannot_hide_a_second_robot():
+    # expat would expand the entity into a 1000 kg negative mass that urdfdom never sees.
+    hidden = GOOD.replace('<mass value="2"/>', "&m;")
+    text = "<!DOCTYPE robot [<!ENTITY m \"<mass value='-1000'/>\">]>\n" + hidden
+    with pytest.raises(
+        rrp_pin.ModelBuildError,
+        match=r"^cannot build a model from arm.urdf: line 1, column \d+ has a DOCTYPE "
+        r"\(<!DOCTYPE robot \.\.\.>\); a URDF has no DTD or entities$",
+    ):
+        check_urdf(text, "arm.urdf")
+    with pytest.raises(rrp_pin.ModelBuildError, match=r"has a processing instruction \(<\?php"):
+        check_urdf("<?xml version='1.0'?><?php x?>" + GOOD, "arm.urdf")
+    check_urdf("<?xml version='1.0' encoding='UTF-8'?>\n<!-- a comment -->" + GOOD, "arm.urdf")
+
+
+def test_a_namespaced_link_is_checked_as_urdfdom_reads_it():
+    # urdfdom knows no namespaces: <link xmlns="..."> is a link, and its mass is read.
+    text = GOOD.replace('<link name="arm">', '<link xmlns="urn:x" name="arm">')
+    with pytest.raises(rrp_pin.ModelBuildError, match=r"link arm has a negative mass \(-1000 kg"):
+        check_urdf(text.replace('<mass value="2"/>', '<mass value="-1000"/>'), "arm.urdf")
+    prefixed = GOOD.replace("</robot>", '<x:link xmlns:x="urn:x" name="z"/></robot>')
+    assert chain_summary(check_urdf(prefixed, "arm.urdf")).links == 3  # not a link to urdfdom
+
+
+def test_pinocchio_reads_the_checked_tree(tmp_path):
+    # A tab between coordinates: expat reads a space, urdfdom (given the file) drops the
+    # inertial, mass and all; given the checked tree, it reads what was checked.
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_text(GOOD.replace('<origin xyz="0.25 0 0"/>', '<origin xyz="0.25\t0 0"/>'))
+    robot = load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip"))
+    assert robot.full_model.inertias[1].mass == 2.0
+    assert robot.full_model.inertias[1].lever.tolist() == [0.25, 0.0, 0.0]
+    assert robot.urdf == urdf.read_text()  # the file as given, for the output folder
+
+
+@pytest.mark.parametrize(
+    ("written", "name"),
+    [
+        ("a&#10;b", "a\nb"),
+        ("a&#9;b", "a\tb"),
+        ("a&#13;b", "a\rb"),
+        ("a\x7fb", "a\x7fb"),
+        ("a\x9bb", "a\x9bb"),
+    ],
+)  # an escape (U+001B) is not XML at all, even as &#27;: expat refuses it already
+def test_control_characters_in_names_are_refused(written, name):
+    text = GOOD.replace('"arm"', f'"{written}"')
+    with pytest.raises(
+        rrp_pin.ModelBuildError,
+        match=r"^cannot build a model from arm.urdf: <link> name=.*has a control character; "
+        r"names are printable text$",
+    ) as caught:
+        check_urdf(text, "arm.urdf")
+    assert repr(name) in str(caught.value)
+
+
+def test_printable_hostile_names_are_valid():
+    name = "<script>alert(1)</script> =cmd|' /C calc'!A0 | ; rm -rf ~ 名字 ‮evil"
+    escaped = name.replace("&", "&amp;").replace("<", "&lt;").replace("'", "&apos;")
+    text = GOOD.replace('"arm"', f'"{escaped}"')
+    root = check_urdf(text, "arm.urdf")
+    assert [link.get("name") for link in root.findall("link")] == ["base", name, "tip"]

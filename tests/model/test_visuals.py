@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
+import pytest
 from independent import ONE_LINK
 
+from rrp_pin.model import visuals
 from rrp_pin.model.robot import RobotSpec, load_robot
-from rrp_pin.model.visuals import find_mesh
+from rrp_pin.model.visuals import _readable_meshes, find_mesh
 
 CUBE_STL = """solid cube
 facet normal 0 0 1
@@ -65,3 +68,112 @@ def test_package_dirs_point_to_a_package_elsewhere(tmp_path):
     urdf.write_text(_with_mesh("package://my_robot/meshes/part.stl"))
     spec = RobotSpec(urdf=str(urdf), tip_frame="tip", package_dirs=(str(tmp_path / "ws"),))
     assert load_robot(spec).visuals()[1] == ()
+
+
+OUTSIDE_NOTE = (
+    "is outside the URDF's folder and the package directories, so it is not read; the link "
+    "is drawn without it (add its folder to [robot] package_dirs)"
+)
+
+
+def _robot_at(folder: Path, filename: str, **spec) -> tuple[tuple, tuple[str, ...]]:
+    folder.mkdir(parents=True, exist_ok=True)
+    urdf = folder / "arm.urdf"
+    urdf.write_text(_with_mesh(filename))
+    visuals, notes = load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip", **spec)).visuals()
+    return tuple(g.name for g in visuals.geometryObjects), notes
+
+
+@pytest.mark.parametrize(
+    "filename",
+    [
+        "package://../../../../../../../../etc/passwd",
+        "package://my_robot/../../../../../../../../etc/passwd",
+        "/etc/passwd",
+        "file:///etc/passwd",
+        "../secret/part.stl",
+    ],
+)
+def test_a_mesh_outside_the_urdf_folder_and_package_dirs_is_not_read(tmp_path, filename):
+    (tmp_path / "secret").mkdir()
+    (tmp_path / "secret" / "part.stl").write_text(CUBE_STL)
+    names, notes = _robot_at(tmp_path / "my_robot", filename)
+    assert names == ()
+    assert notes == (f"mesh {filename} of link arm {OUTSIDE_NOTE}",)
+
+
+def test_a_symbolic_link_out_of_the_urdf_folder_is_not_followed(tmp_path):
+    (tmp_path / "secret").mkdir()
+    (tmp_path / "secret" / "part.stl").write_text(CUBE_STL)
+    (tmp_path / "robot").mkdir()
+    (tmp_path / "robot" / "part.stl").symlink_to(tmp_path / "secret" / "part.stl")
+    assert _robot_at(tmp_path / "robot", "part.stl") == (
+        (),
+        (f"mesh part.stl of link arm {OUTSIDE_NOTE}",),
+    )
+
+
+def test_a_folder_named_in_package_dirs_may_be_read(tmp_path):
+    (tmp_path / "meshes").mkdir()
+    (tmp_path / "meshes" / "part.stl").write_text(CUBE_STL)
+    dirs = (str(tmp_path / "meshes"),)
+    assert _robot_at(tmp_path / "urdf", "../meshes/part.stl", package_dirs=dirs) == (
+        ("arm_0",),
+        (),
+    )
+    assert _robot_at(tmp_path / "urdf", "part.stl") == (  # its own folder, no dirs needed
+        (),
+        (
+            "mesh part.stl of link arm not found; the link is drawn without it (set [robot] "
+            "package_dirs to the folder holding its package)",
+        ),
+    )
+
+
+def test_pinocchio_is_given_the_mesh_that_was_checked(tmp_path):
+    # By its resolved path: Pinocchio's own lookup (package_dirs, ROS_PACKAGE_PATH) is not used.
+    urdf = _ros_layout(tmp_path / "ws")
+    text, notes = _readable_meshes(urdf.read_text(), urdf, [])
+    assert notes == []
+    assert "package://" not in text
+    assert f'filename="{(tmp_path / "ws/my_robot/meshes/part.stl").resolve()}"' in text
+
+
+def test_a_fifo_as_a_mesh_is_not_opened(tmp_path):
+    (tmp_path / "robot").mkdir()
+    os.mkfifo(tmp_path / "robot" / "part.stl")
+    assert _robot_at(tmp_path / "robot", "part.stl") == (
+        (),
+        ("mesh part.stl of link arm is not a regular file; the link is drawn without it",),
+    )
+
+
+def test_meshes_past_the_size_limits_are_left_out(tmp_path, monkeypatch):
+    (tmp_path / "robot").mkdir()
+    (tmp_path / "robot" / "part.stl").write_text(CUBE_STL)
+    monkeypatch.setattr(visuals, "MAX_MESH_BYTES", len(CUBE_STL) - 1)
+    assert _robot_at(tmp_path / "robot", "part.stl")[1] == (
+        "mesh part.stl of link arm is 0 MiB, beyond the 0 MiB rrp-pin reads; the link is "
+        "drawn without it",
+    )
+    monkeypatch.setattr(visuals, "MAX_MESH_BYTES", len(CUBE_STL))
+    assert _robot_at(tmp_path / "robot", "part.stl") == (("arm_0",), ())
+    monkeypatch.setattr(visuals, "MAX_MESHES_BYTES", len(CUBE_STL) - 1)
+    assert _robot_at(tmp_path / "robot", "part.stl")[1] == (
+        "mesh part.stl of link arm would take the meshes past the 0 MiB rrp-pin reads for "
+        "one robot; the link is drawn without it",
+    )
+
+
+def test_visuals_past_the_limit_are_left_out_with_one_note(tmp_path, monkeypatch):
+    box = '<visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual>'
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_text(
+        ONE_LINK.format(effort=10).replace(
+            '<link name="tip"/>', f'<link name="tip">{box * 3}</link>'
+        )
+    )
+    monkeypatch.setattr(visuals, "MAX_VISUALS", 1)
+    geometry, notes = load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip")).visuals()
+    assert [g.name for g in geometry.geometryObjects] == ["tip_0"]
+    assert notes == ("2 visuals past the first 1 are left out; their links are drawn without them",)
