@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import numbers
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -17,22 +18,54 @@ __all__ = [
     "as_rest_time",
     "as_vector",
     "check_metres",
+    "check_range",
+    "is_real_number",
     "restore_shape",
 ]
 
 MAX_LENGTH_M = 10.0
 """Largest length or coordinate [m] a config may give; a larger one is taken for millimetres."""
 
+# Bounds on the other numbers of a case: far beyond any arm, and small enough that no
+# effort, square or quotient downstream overflows (a force of 1e308 N did).
+MAX_MASS_KG = 1e5
+"""Largest link mass [kg]."""
+MAX_FORCE_N = 1e6
+"""Largest tip force component [N]."""
+MAX_MOMENT_NM = 1e6
+"""Largest tip moment component [N·m]."""
+MAX_GRAVITY_MPS2 = 1e3
+"""Largest gravity component [m/s^2] (about 100 g)."""
+SPEED_RANGE_MPS = (1e-6, 100.0)
+"""Smallest and largest ``v_max`` [m/s]."""
+ACCEL_RANGE_MPS2 = (1e-6, 1e4)
+"""Smallest and largest ``a_max`` [m/s^2]."""
+RATE_RANGE_HZ = (1e-6, 1e7)
+"""Smallest and largest sampling rate [Hz] (the number of samples has its own cap)."""
+MAX_DWELL_S = 1e6
+"""Longest rest at a via point [s] (11.6 days)."""
+EFFORT_LIMIT_RANGE = (1e-6, 1e9)
+"""Smallest and largest effort limit [N·m or N]."""
+MAX_JOINT_VALUE = 1e3
+"""Largest start joint value [rad or m]."""
+
+
+def is_real_number(value: object) -> bool:
+    """Whether ``value`` is one real number: a Python or NumPy int or float, not a boolean."""
+    return isinstance(value, numbers.Real) and not isinstance(value, bool | np.bool_)
+
 
 def as_finite(name: str, value: object) -> float:
     """Return ``value`` as a float if it is a finite real number (booleans are not).
+
+    NumPy scalars (``np.float32(10)``, ``np.int64(3)``) count as numbers.
 
     Raises
     ------
     InvalidValueError
         If it is not a number or not finite.
     """
-    if isinstance(value, bool) or not isinstance(value, int | float):
+    if not is_real_number(value):
         raise InvalidValueError(name, value, "a number")
     if not math.isfinite(value):
         raise InvalidValueError(name, value, "a finite number (no NaN or infinity)")
@@ -76,21 +109,67 @@ def check_metres(
     ------
     InvalidValueError
         If the value, or a coordinate of the point, exceeds ``max_m`` in size; the hint
-        gives the value read as millimetres.
+        gives the value read as millimetres, when that is within ``max_m``.
     """
     values = value if isinstance(value, tuple) else (value,)
-    if max(abs(v) for v in values) <= max_m:
+    largest = max(abs(v) for v in values)
+    if largest <= max_m:
         return
     if isinstance(value, tuple):
         guess = "(" + ", ".join(f"{v / 1000:g}" for v in values) + ") m"
     else:
         guess = f"{value / 1000:g} m"
+    hint = f"lengths are in metres, not millimetres: did you mean {guess}?"
     raise InvalidValueError(
         name,
         value,
         f"metres, at most {max_m:g} m in size",
-        f"lengths are in metres, not millimetres: did you mean {guess}?",
+        hint if largest / 1000 <= max_m else "",  # not millimetres either
     )
+
+
+def check_range(
+    name: str,
+    value: float | tuple[float, ...],
+    *,
+    most: float,
+    unit: str,
+    least: float = 0.0,
+    why: str = "",
+) -> None:
+    """Refuse a number, or a tuple with an element, larger than ``most`` in size.
+
+    Parameters
+    ----------
+    name
+        The value's name in the message.
+    value
+        A number, or a tuple of numbers (each checked).
+    most
+        The largest size allowed (``abs``).
+    unit
+        The unit of ``most`` and ``least`` in the message.
+    least
+        The smallest size allowed for a non-zero number (0: no lower bound).
+    why
+        Optional hint for the message.
+
+    Raises
+    ------
+    InvalidValueError
+        If a number is larger than ``most`` or non-zero and smaller than ``least`` in size.
+    """
+    values = value if isinstance(value, tuple) else (value,)
+    sizes = [abs(v) for v in values]
+    many = isinstance(value, tuple)
+    if max(sizes, default=0.0) > most:
+        expected = (
+            f"numbers of at most {most:g} {unit} in size" if many else f"at most {most:g} {unit}"
+        )
+        raise InvalidValueError(name, value, expected, why)
+    if least > 0 and any(0 < size < least for size in sizes):
+        expected = f"numbers of at least {least:g} {unit}" if many else f"at least {least:g} {unit}"
+        raise InvalidValueError(name, value, expected, why)
 
 
 def _as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:

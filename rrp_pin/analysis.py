@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+import os
 from collections.abc import Callable
+from numbers import Real
 from pathlib import Path
 
 import numpy as np
@@ -42,16 +44,19 @@ def analyze(
     """Compute the holding efforts of ``case`` sample by sample.
 
     ``rrp_pin.analyze()`` is the seed case, ``rrp_pin.analyze("my_case.toml")`` a config
-    file, ``rrp_pin.analyze(arm=heavy)`` the seed's load and path on an arm of your own.
+    file, ``rrp_pin.analyze(arm=heavy)`` the seed's load and path on an RRP arm of your
+    own. A robot takes no seed load or path: give it a :class:`Case` with ``end_m`` or
+    ``move_m`` (its force defaults to zero), or a config with ``[path] end`` or ``move``.
 
     Parameters
     ----------
     case
         The load case, or the path of a TOML config (:func:`rrp_pin.load_config`); when
-        omitted, the seed case on ``arm`` (the seed's arm when that is omitted too). With
-        a :class:`RobotSpec` as its arm, the joints come from damped least squares along
-        the path (:func:`rrp_pin.motion.tracking.track_points`); for the RRP arm, from the
-        closed form.
+        omitted, the seed case on ``arm`` (the seed's arm when that is omitted too; a
+        robot ``arm`` then fails, as it has no end). With a :class:`RobotSpec` as its
+        arm, the joints come from damped least squares along the path
+        (:func:`rrp_pin.motion.tracking.track_points`); for the RRP arm, from the closed
+        form.
     arm
         The arm (or robot) built for ``case.arm``; built here when omitted.
     near_axis_fraction
@@ -72,14 +77,25 @@ def analyze(
     TrackingError
         A robot: if the tip cannot be put on a sample's point.
     InvalidValueError
-        If the arm does not match the case, or the rate is not a positive number.
+        If ``case``, ``arm`` or ``near_axis_fraction`` is of the wrong type, the arm does
+        not match the case, or a value of the case is bad (see :class:`Case`).
     ConfigError
-        If ``case`` names a config file that cannot be read.
+        If ``case`` names a config file that cannot be read or used.
     """
-    if isinstance(case, str | Path):
+    if arm is not None and not isinstance(arm, Arm | Robot):
+        raise InvalidValueError(
+            "arm", arm, "an Arm (rrp_pin.build_arm) or a Robot (rrp_pin.load_robot), or None"
+        )
+    if isinstance(near_axis_fraction, bool) or not isinstance(near_axis_fraction, Real):
+        raise InvalidValueError("near_axis_fraction", near_axis_fraction, "a number, e.g. 0.05")
+    if isinstance(case, str | os.PathLike):
         case = load_config(case)
     elif case is None:
         case = Case() if arm is None else Case(arm=arm.params if isinstance(arm, Arm) else arm.spec)
+    elif not isinstance(case, Case):
+        raise InvalidValueError(
+            "case", case, "a Case, the path of a TOML config (str or Path), or None (the seed)"
+        )
     if isinstance(case.arm, RobotSpec):
         return _analyze_robot(case, arm)
     if arm is None:

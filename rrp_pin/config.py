@@ -1,24 +1,39 @@
 """Read a TOML config into a :class:`~rrp_pin.case.Case` (CONTRACT's schema).
 
-Every key is optional and takes the seed case's value when missing; an unknown table or
-key, a wrong type, a vector of the wrong length or an out-of-range value is an error
-that names the key as ``[table] key``.
+With the RRP arm every key is optional and takes the seed case's value when missing; a
+config with ``[robot]`` takes none of the seed's load and path (its force defaults to
+zero, and it needs ``[path] end`` or ``[path] move``). An unknown table or key, a wrong
+type, a vector of the wrong length or an out-of-range value is an error that names the
+key as ``[table] key``. Only a regular file of at most :data:`MAX_CONFIG_BYTES` is read.
 """
 
 from __future__ import annotations
 
 import difflib
+import os
+import stat
 import tomllib
 from pathlib import Path
 
+from rrp_pin._validate import is_real_number
 from rrp_pin.case import Case
-from rrp_pin.errors import ConfigError, InvalidValueError
+from rrp_pin.errors import ConfigError, InvalidValueError, abbreviate
 from rrp_pin.model.params import ArmParams
 from rrp_pin.model.robot import RobotSpec
 from rrp_pin.motion.task import Task
 from rrp_pin.schema import SCHEMA, KeySpec
 
-__all__ = ["SCHEMA", "KeySpec", "case_as_config", "load_config", "parse_config"]
+__all__ = [
+    "MAX_CONFIG_BYTES",
+    "SCHEMA",
+    "KeySpec",
+    "case_as_config",
+    "load_config",
+    "parse_config",
+]
+
+MAX_CONFIG_BYTES = 1 << 20
+"""Largest config file read [bytes] (1 MiB; the seed's config is a few hundred)."""
 
 
 _ERROR_NAMES = {key: f"[{table}] {key}" for table, keys in SCHEMA.items() for key in keys}
@@ -26,12 +41,11 @@ _ERROR_NAMES = {key: f"[{table}] {key}" for table, keys in SCHEMA.items() for ke
 
 
 def _suggest(word: str, choices: list[str]) -> str:
-    close = difflib.get_close_matches(word, choices, n=1, cutoff=0.5)
+    close = difflib.get_close_matches(word[:100], choices, n=1, cutoff=0.5)
     return f"did you mean {close[0]!r}? " if close else ""
 
 
-def _is_number(v: object) -> bool:
-    return isinstance(v, int | float) and not isinstance(v, bool)
+_is_number = is_real_number
 
 
 def _check_type(name: str, spec: KeySpec, value: object) -> object:
@@ -120,6 +134,8 @@ def parse_config(data: dict[str, object], source: str = "config") -> Case:
     InvalidValueError
         For a value of the wrong type, length or range (named ``[table] key``).
     """
+    if not isinstance(data, dict):
+        raise InvalidValueError("config", data, "a dict of tables, as tomllib.loads returns")
     arm_values: dict[str, float] = {}
     robot_values: dict[str, object] = {}
     case_values: dict[str, object] = {}
@@ -131,7 +147,7 @@ def parse_config(data: dict[str, object], source: str = "config") -> Case:
         if table not in SCHEMA:
             raise ConfigError(
                 source,
-                f"unknown table [{table}]",
+                f"unknown table [{abbreviate(table)[1:-1]}]",
                 _suggest(table, list(SCHEMA)) + "valid tables: " + ", ".join(SCHEMA),
             )
         if not isinstance(content, dict):
@@ -141,7 +157,7 @@ def parse_config(data: dict[str, object], source: str = "config") -> Case:
             if key not in keys:
                 raise ConfigError(
                     source,
-                    f"unknown key {key!r} in [{table}]",
+                    f"unknown key {abbreviate(key)} in [{table}]",
                     _suggest(key, list(keys)) + f"valid keys in [{table}]: " + ", ".join(keys),
                 )
             spec = keys[key]
@@ -152,11 +168,29 @@ def parse_config(data: dict[str, object], source: str = "config") -> Case:
         robot_values = _robot_paths(robot_values, source)
     try:
         arm = RobotSpec(**robot_values) if "robot" in data else ArmParams(**arm_values)  # type: ignore[arg-type]
+        _check_path_end(data.get("path", {}), robot="robot" in data, source=source)
         return Case(arm=arm, **case_values)  # type: ignore[arg-type]
     except InvalidValueError as error:
         raise InvalidValueError(
             _config_name(error.name), error.value, error.expected, error.hint
         ) from None
+
+
+def _check_path_end(path: dict[str, object], *, robot: bool, source: str) -> None:
+    """A robot's path needs ``end`` or ``move``; no path takes both."""
+    if "end" in path and "move" in path:
+        raise ConfigError(
+            source,
+            "[path] end and [path] move are both given",
+            "give one: end is the end point, move the end relative to the start",
+        )
+    if robot and "end" not in path and "move" not in path:
+        raise ConfigError(
+            source,
+            "a [robot] path needs an end, and [path] has no end or move",
+            "add [path] end = [x, y, z] (m, world axes) or [path] move = [dx, dy, dz] "
+            "(m, from the start); a robot takes no seed move",
+        )
 
 
 def _config_name(name: str) -> str:
@@ -167,29 +201,98 @@ def _config_name(name: str) -> str:
     return name
 
 
-def load_config(path: str | Path) -> Case:
+def _kind(mode: int) -> str:
+    """What a file that is not a regular file is, for messages."""
+    for test, kind in (
+        (stat.S_ISDIR, "a folder"),
+        (stat.S_ISFIFO, "a FIFO (named pipe)"),
+        (stat.S_ISCHR, "a character device"),
+        (stat.S_ISBLK, "a block device"),
+        (stat.S_ISSOCK, "a socket"),
+    ):
+        if test(mode):
+            return kind
+    return "not a regular file"
+
+
+def _not_regular(source: str, mode: int) -> ConfigError:
+    return ConfigError(
+        source, f"{_kind(mode)}, not a regular file", "give the path of a TOML config file"
+    )
+
+
+def _too_big(source: str, size: str) -> ConfigError:
+    return ConfigError(
+        source,
+        f"{size} bytes, more than a config may have ({MAX_CONFIG_BYTES} bytes, 1 MiB)",
+        "give a TOML config file of at most 1 MiB",
+    )
+
+
+def _read_text(source: str, path: str | os.PathLike[str]) -> str:
+    """The text of a regular file of at most :data:`MAX_CONFIG_BYTES`, with universal newlines.
+
+    It is stat-ed before it is opened (a FIFO or a device is never opened) and opened
+    without blocking (should a FIFO take its place in between, the open returns and the
+    second check refuses it).
+    """
+    try:
+        mode = os.stat(path).st_mode
+        if not stat.S_ISREG(mode):
+            raise _not_regular(source, mode)
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+        with os.fdopen(fd, "rb") as file:
+            info = os.fstat(file.fileno())
+            if not stat.S_ISREG(info.st_mode):
+                raise _not_regular(source, info.st_mode)
+            if info.st_size > MAX_CONFIG_BYTES:
+                raise _too_big(source, str(info.st_size))
+            raw = file.read(MAX_CONFIG_BYTES + 1)
+    except FileNotFoundError:
+        raise ConfigError(source, "config file not found", "give the path of a TOML file") from None
+    except OSError as error:
+        reason = error.strerror or type(error).__name__
+        raise ConfigError(
+            source, f"cannot read it ({reason})", "give a readable UTF-8 TOML file"
+        ) from None
+    if len(raw) > MAX_CONFIG_BYTES:  # it grew since the fstat
+        raise _too_big(source, "more than " + str(MAX_CONFIG_BYTES))
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise ConfigError(
+            source, f"cannot read it ({error})", "give a readable UTF-8 TOML file"
+        ) from None
+    return text.replace("\r\n", "\n").replace("\r", "\n")  # as a text-mode read
+
+
+def load_config(path: str | os.PathLike[str]) -> Case:
     """Read a TOML config file into a case.
+
+    Only a regular file of at most :data:`MAX_CONFIG_BYTES` (1 MiB) is read: a folder,
+    FIFO or device (``/dev/zero``) is refused before it is opened.
 
     Raises
     ------
     ConfigError
-        If the file is missing, unreadable or not TOML, or has an unknown key.
+        If the file is missing, unreadable, not a regular file, too large, not TOML
+        (nesting too deep included), has an unknown key, or is a robot's without a path
+        end.
     InvalidValueError
-        For a bad value.
+        For a bad value, or if ``path`` is not a path.
     """
+    if not isinstance(path, str | os.PathLike):
+        raise InvalidValueError("config path", path, "the path of a TOML file (str or Path)")
     source = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ConfigError(source, "config file not found", "give the path of a TOML file") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise ConfigError(
-            source, f"cannot read it ({error})", "give a readable UTF-8 TOML file"
-        ) from None
+    text = _read_text(source, path)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise ConfigError(source, f"not valid TOML ({error})", "fix the syntax there") from None
+    except RecursionError:
+        raise ConfigError(
+            source, "not valid TOML here: arrays or tables nested too deep", "flatten them"
+        ) from None
     return parse_config(data, source)
 
 
@@ -225,6 +328,8 @@ def case_as_config(case: Case, task: Task | None = None) -> dict[str, dict[str, 
                 value = [str(Path(d).resolve()) for d in value] or None
             if key == "via":
                 value = [list(point) for point in value] or None
+            if key == "move" and (task is not None or case.end_m is not None):
+                value = None  # the end is explicit
             if value is not None:
                 values[key] = list(value) if isinstance(value, tuple) else value
         if values:

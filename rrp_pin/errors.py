@@ -24,6 +24,33 @@ __all__ = [
 ]
 
 
+MAX_VALUE_CHARS = 80
+"""Longest text of an offending value in a message; a longer one is cut, ending in ``...``."""
+
+
+def abbreviate(value: object, limit: int = MAX_VALUE_CHARS) -> str:
+    """``repr(value)`` on one line, cut to ``limit`` characters (ending in ``...``) if longer.
+
+    Parameters
+    ----------
+    value
+        Any value; a string value is quoted as by :func:`repr`.
+    limit
+        The most characters the text may have, ``...`` included.
+    """
+    text = " ".join(repr(value).split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _fmt_mm(value_m: float, other_m: float) -> str:
+    """``value_m`` in mm with enough digits to differ from ``other_m`` when they differ."""
+    for digits in range(6, 18):
+        text = f"{1e3 * value_m:.{digits}g}"
+        if value_m == other_m or text != f"{1e3 * other_m:.{digits}g}":
+            return text
+    return text
+
+
 def _fmt_point_mm(point_m: Sequence[float]) -> str:
     return "(" + ", ".join(f"{1e3 * c:.6g}" for c in point_m) + ") mm"
 
@@ -49,7 +76,8 @@ class InvalidValueError(RRPError, ValueError):
     name
         Where the value came from, e.g. ``"[arm] d1"`` or ``"q"``.
     value
-        The offending value, as given.
+        The offending value, as given (the message shows at most
+        :data:`MAX_VALUE_CHARS` characters of it).
     expected
         What would be valid, phrased to complete "expected ...".
     hint
@@ -61,7 +89,7 @@ class InvalidValueError(RRPError, ValueError):
         self.value = value
         self.expected = expected
         self.hint = hint
-        message = f"{name} = {value!r}: expected {expected}"
+        message = f"{name} = {abbreviate(value)}: expected {expected}"
         if hint:
             message += f" ({hint})"
         super().__init__(message)
@@ -127,10 +155,14 @@ class UnreachableError(RRPError):
         self.worst_time_s = worst_time_s
         self.segment = segment
         lo, hi = self.stroke_m
+        bound = lo if self.reach_m < lo else hi  # never print a need that reads as the bound
         needs = f"it needs s3 = {1e3 * self.reach_m:.6g} mm"
+        if f"{1e3 * self.reach_m:.6g}" == f"{1e3 * bound:.6g}" and self.reach_m != bound:
+            needs = f"it needs s3 just {'below' if self.reach_m < bound else 'above'} "
+            needs += f"{1e3 * bound:.6g} mm"
         if worst_reach_m is not None and abs(worst_reach_m - self.reach_m) > 1e-9:
             side = "down" if worst_reach_m < self.reach_m else "up"
-            needs += f" there, and {side} to {1e3 * worst_reach_m:.6g} mm"
+            needs += f" there, and {side} to {_fmt_mm(worst_reach_m, bound)} mm"
             needs += f" at t = {worst_time_s:.4g} s," if worst_time_s is not None else ","
         super().__init__(
             f"point {_fmt_point_mm(self.point_m)}{_fmt_where(time_s, index, segment)} is out of "

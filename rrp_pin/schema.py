@@ -45,7 +45,9 @@ SCHEMA: dict[str, dict[str, KeySpec]] = {
         "m3": KeySpec("number", "kg", "m3", "mass of link 3"),
     },
     "load": {
-        "force": KeySpec("vector", "N", "force_world", "force on the arm at the tip, world axes"),
+        "force": KeySpec(
+            "vector", "N", "force_world", "force on the arm at the tip, world axes (robot: 0)"
+        ),
         "gravity": KeySpec("vector", "m/s^2", "gravity_world", "gravity acceleration, world axes"),
         "moment": KeySpec(
             "vector", "N·m", "moment_world", "moment on the arm's tip link, world axes"
@@ -53,7 +55,10 @@ SCHEMA: dict[str, dict[str, KeySpec]] = {
     },
     "path": {
         "start": KeySpec("vector", "m", "start_m", "path start; default: the home tip position"),
-        "end": KeySpec("vector", "m", "end_m", "path end; default: start + the seed's move"),
+        "end": KeySpec(
+            "vector", "m", "end_m", "path end; RRP arm's default: start + the seed's move"
+        ),
+        "move": KeySpec("vector", "m", "move_m", "path end relative to the start, instead of end"),
         "via": KeySpec("points", "m", "via_m", "points between start and end, a stop at each"),
     },
     "profile": {

@@ -51,7 +51,7 @@ def test_every_key_reaches_the_case():
     assert case.via_m == ((0.2, 0.2, 0.2),)
     assert (case.v_max_mps, case.a_max_mps2, case.rate_hz, case.dwell_s) == (0.1, 0.2, 50.0, 0.25)
     assert case.effort_limits == (10.0, 20.0, 30.0)
-    assert sum(len(keys) for keys in SCHEMA.values()) == 24  # with [robot]: its own test
+    assert sum(len(keys) for keys in SCHEMA.values()) == 25  # [robot], [path] move: own tests
 
 
 def test_start_defaults_to_the_configured_home_and_end_to_the_seed_move():
@@ -178,6 +178,7 @@ def test_robot_table_makes_a_robot_case(tmp_path):
             "tip_offset": [0.0, 0.0, 0.05],
             "package_dirs": ["meshes", "/opt/ros/share"],
         },
+        "path": {"move": [0.0, 0.0, -0.1]},
         "limits": {"effort": [5]},
     }
     case = parse_config(data, str(tmp_path / "case.toml"))
@@ -189,6 +190,8 @@ def test_robot_table_makes_a_robot_case(tmp_path):
         package_dirs=(str(tmp_path / "meshes"), "/opt/ros/share"),
     )
     assert case.effort_limits == (5.0,)
+    assert case.move_m == (0.0, 0.0, -0.1)
+    assert case.force_world == (0.0, 0.0, 0.0)  # a robot takes no seed force
 
 
 @pytest.mark.parametrize(
@@ -222,14 +225,15 @@ def test_a_case_as_config_reads_back_as_the_same_case(tmp_path):
     (tmp_path / "arm.urdf").write_text("<robot name='x'/>")
     text = (
         '[robot]\nurdf = "arm.urdf"\ntip_frame = "tip"\nq_start = [0.1, 0.2]\n'
-        "[load]\nforce = [1, 2, 3]\n[profile]\nrate = 20\n[limits]\neffort = [5, 6]\n"
+        "[load]\nforce = [1, 2, 3]\n[path]\nmove = [0, 0.1, 0]\n[profile]\nrate = 20\n"
+        "[limits]\neffort = [5, 6]\n"
     )
     (tmp_path / "case.toml").write_text(text)
     case = load_config(tmp_path / "case.toml")
     data = case_as_config(case)
     assert data["robot"]["urdf"] == str((tmp_path / "arm.urdf").resolve())
     assert data["limits"] == {"effort": [5.0, 6.0]}
-    assert "path" not in data  # no start or end given: the defaults stay defaults
+    assert data["path"] == {"move": [0.0, 0.1, 0.0]}  # no start given: the default stays
     assert parse_config(data) == dataclasses.replace(
         case, arm=dataclasses.replace(case.arm, urdf=str((tmp_path / "arm.urdf").resolve()))
     )

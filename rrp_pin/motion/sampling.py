@@ -50,7 +50,8 @@ def grid_count(
         Named ``rate``, if it is not positive or gives more than ``max_samples`` samples.
     """
     rate = as_positive("rate", rate_hz)
-    count = math.floor(duration_s * rate + merge_tol_s * rate) + 1
+    span = duration_s * rate + merge_tol_s * rate  # may be inf: compare before floor
+    count = math.floor(span) + 1 if span < max_samples else max_samples + 1
     if count > max_samples:
         raise InvalidValueError(
             "rate",

@@ -26,9 +26,13 @@ from rrp_pin.motion.path import StraightPath
 from rrp_pin.motion.profile import TrapezoidalProfile
 from rrp_pin.motion.sampling import grid_count, merged_times
 
-__all__ = ["Segment", "Task"]
+__all__ = ["MAX_VIA_POINTS", "Segment", "Task"]
 
 Array = NDArray[np.float64]
+
+MAX_VIA_POINTS = 1000
+"""Most via points a task may have (1001 segments): the seed's arm through 1000 of them
+runs, every output drawn, in about 90 s on one core; 10,000 took 370 s and 2.4 GB."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -112,11 +116,19 @@ class Task:
         ------
         InvalidValueError
             If a point equals the one before it (a segment of no length), if there are
-            fewer than two points, or if ``dwell_s`` is negative or not finite.
+            fewer than two points or more than :data:`MAX_VIA_POINTS` via points, or if
+            ``dwell_s`` is negative or not finite.
         """
         points = np.asarray(points_m, dtype=float)
         if points.ndim != 2 or points.shape[0] < 2 or points.shape[1] != 3:
             raise InvalidValueError("points", points.tolist(), "two or more points [x, y, z] [m]")
+        if points.shape[0] > MAX_VIA_POINTS + 2:
+            raise InvalidValueError(
+                "via",
+                f"{points.shape[0] - 2} points",
+                f"at most {MAX_VIA_POINTS} via points",
+                "split the task into several runs",
+            )
         if names is None:
             names = ["start", *(f"via[{i}]" for i in range(len(points) - 2)), "end"]
         dwell = as_rest_time("dwell", dwell_s)

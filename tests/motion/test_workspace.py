@@ -60,7 +60,8 @@ def test_dipping_below_the_stroke_between_the_ends_is_caught():
     profile = TrapezoidalProfile(path.length_m, 0.016, 0.0375)
     with pytest.raises(
         rrp_pin.UnreachableError,
-        match=r"it needs s3 = 50 mm there, and down to 20 mm at t = 6.463 s, but the stroke is "
+        match=r"it needs s3 just below 50 mm there, and down to 20 mm at t = 6.463 s, but the "
+        r"stroke is "
         r"\[50, 125\]",
     ) as info:
         workspace.check_path(path, profile, 0.125, (0.05, 0.125))
