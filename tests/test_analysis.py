@@ -253,8 +253,8 @@ def test_an_unreachable_via_point_names_its_segment_point_and_time():
         rrp_pin.analyze(case)
     assert str(info.value) == (
         f"point ({text}) mm on segment 2 at t = {when:.4g} s is out of reach: it needs s3 just "
-        f"above 125 mm there, and up to 200 mm at t = {arrival:.4g} s, but the stroke is [0, 125] mm; "
-        "move the point or change a2/s3_max"
+        f"above 125 mm there, and up to 200 mm at t = {arrival:.4g} s, but the stroke is "
+        "[0, 125] mm; move the point or change a2/s3_max"
     )
     assert (info.value.segment, info.value.time_s) == (2, pytest.approx(when, abs=1e-9))
 
