@@ -55,6 +55,12 @@ _SYMBOLS = {"theta1": "τ1", "theta2": "τ2", "s3": "f3"}
 _PART_TITLES = {"gravity": "gravity", "force": "tip force", "total": "total"}
 
 
+def _titles(analysis: Analysis) -> tuple[str, ...]:
+    """The parts' column titles: "tip load" for the force part when a moment acts too."""
+    load = "tip load" if any(analysis.case.moment_world) else "tip force"
+    return tuple(load if part == "force" else title for part, title in _PART_TITLES.items())
+
+
 def rounding_tolerance(scale: float) -> float:
     """Below this size a number of a kind whose largest magnitude is ``scale`` is 0.
 
@@ -191,7 +197,7 @@ def peak_table(analysis: Analysis) -> list[str]:
     width = max(8, *(len(name) + 1 for name in analysis.joint_names))
     lines = [
         f"Peak holding efforts (signed, at the largest magnitude; {_units(analysis)}):",
-        f"  {'joint':<{width}}" + "".join(f"{name:>24}" for name in _PART_TITLES.values()),
+        f"  {'joint':<{width}}" + "".join(f"{name:>24}" for name in _titles(analysis)),
     ]
     for joint, values in peak_values(analysis):
         cells = [
@@ -263,7 +269,7 @@ def markdown(analysis: Analysis) -> str:
         "",
         f"Peak holding efforts (signed, at the largest magnitude; {_units(analysis)}):",
         "",
-        *table(["joint", *_PART_TITLES.values()], rows),
+        *table(["joint", *_titles(analysis)], rows),
     ]
     lines += [f"- warning: {w}" for w in analysis.warnings]
     return "\n".join(lines).rstrip() + "\n"
@@ -272,7 +278,7 @@ def markdown(analysis: Analysis) -> str:
 def html(analysis: Analysis) -> str:
     """The case and the peak efforts as an HTML fragment (for Jupyter and other viewers)."""
     esc = html_text.escape
-    head = "".join(f"<th>{esc(t)}</th>" for t in ("joint", *_PART_TITLES.values()))
+    head = "".join(f"<th>{esc(t)}</th>" for t in ("joint", *_titles(analysis)))
     body = "".join(
         "<tr>" + f"<td><code>{esc(joint)}</code></td>"
         f"{''.join(f'<td>{esc(c)}</td>' for c in cells)}</tr>"

@@ -58,6 +58,11 @@ def test_the_case_line_names_a_tip_moment_only_when_there_is_one(analysis):
     assert "N·m," not in case_line(analysis)
     moment = rrp_pin.analyze(rrp_pin.Case(moment_world=(0.0, 0.0, -10.0)))
     assert "F = (15, -20, 15) N, M = (0, 0, -10) N·m, g = (0, 0, -9.81) m/s^2" in case_line(moment)
+    # the force column holds -J^T [F; M]: with a moment it is the tip load's
+    assert peak_table(analysis)[1].split() == ["joint", "gravity", "tip", "force", "total"]
+    assert peak_table(moment)[1].split() == ["joint", "gravity", "tip", "load", "total"]
+    theta1 = next(line for line in peak_table(moment) if line.split()[0] == "theta1")
+    assert theta1.split()[5:7] == [f"{1e3 * (0.125 * 20 + 10):.4g}", "N·mm"]  # -J^T F + 10
 
 
 def test_round_off_of_zero_is_zero_relative_to_the_largest_of_its_kind_never_minus_zero():
