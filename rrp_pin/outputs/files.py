@@ -191,8 +191,6 @@ def check_output_path(out_dir: Path | str) -> Path:
     if path.name in ("", ".", ".."):  # "/" or a path ending in ".."
         raise _bad_out(out_dir, "a folder with a name", "not a file system root")
     existing = _first_existing(parent)
-    if not existing.is_dir():
-        raise _bad_out(out_dir, _WRITABLE, f"{existing} is a file")
     for folder in (existing, target) if info is not None else (existing,):
         if not os.access(folder, os.R_OK | os.W_OK | os.X_OK):
             raise _bad_out(out_dir, _WRITABLE, f"{folder} is not writable")
@@ -200,6 +198,7 @@ def check_output_path(out_dir: Path | str) -> Path:
 
 
 def _first_existing(folder: Path) -> Path:
+    """The folder, or its nearest ancestor that is a folder (a file under it cannot be)."""
     return next(p for p in (folder, *folder.parents) if os.path.isdir(p))
 
 
@@ -418,7 +417,9 @@ def _signals_held() -> Iterator[list[int]]:
             signal.signal(number, handler)
 
 
-def _recover(parent: Path, target: Path, known: Collection[str], say: Callable[[str], None]):
+def _recover(
+    parent: Path, target: Path, known: Collection[str], say: Callable[[str], None]
+) -> None:
     """Finish what a killed run left beside ``target`` (the caller holds the lock).
 
     A folder moved aside whose replacement never came is put back; staging folders are

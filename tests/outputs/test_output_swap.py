@@ -8,6 +8,7 @@ old run's or wholly the new run's, and the next run must finish or undo what was
 from __future__ import annotations
 
 import contextlib
+import csv
 import ctypes
 import io
 import json
@@ -351,3 +352,39 @@ def test_bad_output_folders_exit_2_with_one_line_before_anything_runs(tmp_path):
     ]
     assert list((tmp_path / "locked").iterdir()) == []
     assert state(tmp_path / "read-only") == "old"
+
+
+def test_a_hostile_joint_name_cannot_run_in_a_spreadsheet_and_a_rerun_replaces_the_folder(
+    tmp_path,
+):
+    from independent import MIMIC
+
+    hostile = '=HYPERLINK("http://evil.example/?leak","click")'
+    urdf = (
+        MIMIC.format(kind="continuous")
+        .replace('<mimic joint="j1" multiplier="0.5" offset="0.1"/>', "")
+        .replace('effort="10"', 'effort="100"')
+        .replace('name="j1"', 'name="' + hostile.replace('"', "&quot;") + '"')
+    )
+    (tmp_path / "arm.urdf").write_text(urdf)
+    (tmp_path / "case.toml").write_text(
+        '[robot]\nurdf = "arm.urdf"\ntip_frame = "tip"\nq_start = [0.3, -0.6]\n'
+        "[path]\nend = [0.5, 0.0, 0.1]\n[profile]\nv_max = 0.1\na_max = 0.5\n"
+    )
+    argv = ["--config", "case.toml", "--no-still", "--out", "results"]
+    (tmp_path / "results").mkdir()  # empty: fine
+    status, stderr = _command(argv, tmp_path)
+    assert status == 0, stderr
+    with (tmp_path / "results" / "reactions.csv").open(newline="") as stream:
+        header = next(csv.reader(stream))
+    assert header[:3] == ["t_s", f"'{hostile}_rad", "j2_rad"]
+    assert f"gravity_{hostile}_Nm" in header  # not at the start of its cell: it runs nothing
+    assert not any(cell.startswith(("=", "+", "-", "@")) for cell in header)
+    first = {p.name: p.stat().st_ino for p in (tmp_path / "results").iterdir()}
+    status, stderr = _command(argv, tmp_path)  # the first run's folder, replaced whole
+    assert status == 0, stderr
+    summary = json.loads((tmp_path / "results" / "summary.json").read_text())
+    second = {p.name: p.stat().st_ino for p in (tmp_path / "results").iterdir()}
+    assert sorted(second) == sorted(summary["files"]) == sorted(first)
+    assert not set(first.values()) & set(second.values())  # every file new
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["arm.urdf", "case.toml", "results"]
