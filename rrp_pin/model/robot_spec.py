@@ -46,7 +46,9 @@ class RobotSpec:
     tip_offset
         The tip point [m] in the tip frame's axes, from its origin.
     package_dirs
-        Extra folders where ``package://`` meshes are looked up.
+        Extra folders where ``package://`` meshes are looked up. Meshes are read only
+        inside these, the URDF's folder and the package holding the URDF
+        (:mod:`rrp_pin.model.visuals`).
     """
 
     urdf: str | None = None

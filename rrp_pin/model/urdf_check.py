@@ -496,6 +496,8 @@ def chain_summary(root: ET.Element) -> ChainSummary:
     stack = [(name, 0) for name in roots]
     while stack:
         name, d = stack.pop()
+        if name in depth:  # a loop, in a tree check_urdf has not seen
+            continue
         depth[name] = d
         stack += [(child, d + moves) for child, moves in children.get(name, [])]
     deepest = max(depth.values(), default=0)

@@ -201,3 +201,11 @@ def test_printable_hostile_names_are_valid():
     text = GOOD.replace('"arm"', f'"{escaped}"')
     root = check_urdf(text, "arm.urdf")
     assert [link.get("name") for link in root.findall("link")] == ["base", name, "tip"]
+
+
+def test_a_loop_does_not_hang_the_summary():
+    loop = GOOD.replace(
+        "</robot>",
+        '<joint name="back" type="fixed"><parent link="tip"/><child link="arm"/></joint></robot>',
+    )
+    assert chain_summary(parse_urdf(loop, "loop")).links == 3

@@ -177,3 +177,10 @@ def test_visuals_past_the_limit_are_left_out_with_one_note(tmp_path, monkeypatch
     geometry, notes = load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip")).visuals()
     assert [g.name for g in geometry.geometryObjects] == ["tip_0"]
     assert notes == ("2 visuals past the first 1 are left out; their links are drawn without them",)
+
+
+@pytest.mark.parametrize(("name", "count"), [("ur5", 7), ("talos_arm", 17)])
+def test_example_robot_data_meshes_are_inside_its_package_dir(name, count):
+    geometry, notes = load_robot(RobotSpec(example_robot_data=name)).visuals()
+    assert notes == ()
+    assert len(geometry.geometryObjects) == count
