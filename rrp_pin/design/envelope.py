@@ -67,6 +67,7 @@ def envelope(
     force_world: tuple[float, float, float],
     gravity_world: tuple[float, float, float],
     *,
+    moment_world: tuple[float, float, float] = (0.0, 0.0, 0.0),
     theta2_points: int = 61,
     s3_points: int = 41,
     theta1_points: int = 36,
@@ -79,6 +80,9 @@ def envelope(
         The RRP arm.
     force_world, gravity_world
         Tip force [N] and gravity [m/s^2], world axes.
+    moment_world
+        Tip moment [N·m], world axes: in the totals, and held like gravity in the
+        capability's bias (``g(q) - J_w^T M``).
     theta2_points, s3_points, theta1_points
         Grid sizes: theta2 over [-pi/2, pi/2], s3 over the stroke, theta1 over [-pi, pi).
     """
@@ -86,10 +90,12 @@ def envelope(
     s3 = np.linspace(*arm.params.stroke, s3_points)
     theta1 = np.linspace(-np.pi, np.pi, theta1_points, endpoint=False)
     grid = np.stack(np.meshgrid(theta1, theta2, s3, indexing="ij"), axis=-1).reshape(-1, 3)
-    gravity = arm.gravity_torques(grid, gravity_world)
-    total = gravity + arm.force_torques(grid, force_world)
+    bias = arm.gravity_torques(grid, gravity_world)
+    if any(moment_world):
+        bias = bias + arm.moment_torques(grid, moment_world)
+    total = bias + arm.force_torques(grid, force_world)
     shape = (theta1_points, theta2_points, s3_points)
     peak = np.abs(total).reshape(*shape, 3).max(axis=0)
     limits = np.asarray(arm.model.effortLimit, dtype=float)
-    every, _ = capacity_every_direction(kinematics.tip_jacobian(grid), gravity, limits)
+    every, _ = capacity_every_direction(kinematics.tip_jacobian(grid), bias, limits)
     return Envelope(theta2, s3, theta1, peak, every.reshape(shape).min(axis=0))

@@ -67,3 +67,21 @@ def test_the_capability_map_is_the_weakest_over_theta1_by_hand(seed_arm):
     with np.errstate(divide="ignore"):
         by_hand = np.minimum.reduce([20.0 / s3, (20.0 - np.abs(g2)) / s3, np.full_like(s3, 100.0)])
     np.testing.assert_allclose(env.capacity_min[level], by_hand, rtol=1e-12)
+
+
+def test_a_tip_moment_is_in_the_totals_and_the_capabilitys_bias_by_hand(seed_arm):
+    """-10 N·m about z: theta1 (about z) holds +10 N·m more everywhere, theta2 nothing."""
+    env = envelope(
+        seed_arm, FORCE, GRAVITY, moment_world=(0.0, 0.0, -10.0), theta2_points=3, s3_points=5
+    )
+    plain = envelope(seed_arm, FORCE, GRAVITY, theta2_points=3, s3_points=5)
+    level, s3 = 1, env.s3_m
+    g2 = 9.81 * 3.0 * (s3 - 0.0625)
+    with np.errstate(divide="ignore"):
+        by_hand = np.minimum.reduce(
+            [(20.0 - 10.0) / s3, (20.0 - np.abs(g2)) / s3, np.full_like(s3, 100.0)]
+        )
+    np.testing.assert_allclose(env.capacity_min[level], by_hand, rtol=1e-12)
+    np.testing.assert_allclose(env.peak[..., 1:], plain.peak[..., 1:], atol=1e-12)
+    fine = envelope(seed_arm, FORCE, GRAVITY, moment_world=(0.0, 0.0, -10.0), theta1_points=360)
+    assert fine.joint_peaks()[0] == pytest.approx(0.125 * 25.0 + 10.0, rel=1e-4)
