@@ -133,3 +133,17 @@ def test_a_six_joint_polytope_from_plane_triples_has_flat_ordered_faces():
             outward = normal if (corners[0] - centre) @ normal > 0 else -normal
             nearest = min(nearest, corners[0] @ outward)
         assert nearest == pytest.approx(every[k], rel=1e-9)
+
+
+@pytest.mark.skipif(pycapacity_robot is None, reason="pycapacity (the test extra) not installed")
+def test_the_analysis_polytopes_hold_a_tip_moment_like_gravity_against_pycapacity(seed_arm):
+    """-10 N·m about z loads theta1 (about z) by +10 N·m, theta2 and s3 by nothing."""
+    analysis = rrp_pin.analyze(rrp_pin.Case(moment_world=(0.0, 0.0, -10.0)))
+    rows = [0, len(analysis.t_s) // 2, len(analysis.t_s) - 1]
+    q = analysis.q[rows]
+    jacobians = kinematics.tip_jacobian(q)
+    bias = seed_arm.gravity_torques(q) + np.array([10.0, 0.0, 0.0])
+    for k, polytope in enumerate(analysis.polytopes_at(rows)):
+        _same_vertices(polytope.vertices, _oracle(jacobians[k], bias[k], RRP_LIMITS), 1e-6)
+        plain = _oracle(jacobians[k], seed_arm.gravity_torques(q[k]), RRP_LIMITS)
+        assert np.max(np.abs(np.sort(polytope.vertices, 0) - np.sort(plain, 0))) > 1.0  # N
