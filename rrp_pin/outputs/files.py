@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import contextlib
 import errno
-import fcntl
 import hashlib
 import json
 import os
@@ -34,6 +33,11 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from rrp_pin.errors import InvalidValueError
+
+try:
+    import fcntl
+except ImportError:  # Windows: no lock between runs, the rest as elsewhere
+    fcntl = None
 
 if TYPE_CHECKING:
     import numpy as np
@@ -180,6 +184,8 @@ def check_output_path(out_dir: Path | str) -> Path:
                 raise _bad_out(out_dir, _WRITABLE, reason) from None
             raise _parent_error(out_dir, path, error) from None
         path = Path(os.path.realpath(path))
+    if info is not None and os.path.ismount(path):
+        raise _bad_out(out_dir, "a folder that is not a mount point", "give one inside it")
     if info is not None and not stat.S_ISDIR(info.st_mode):
         raise _bad_out(out_dir, "a folder", "this is a file")
     for folder in path.parents if info is None else ():
@@ -268,7 +274,8 @@ def _locked(lock: Path, out_dir: Path, wait_s: float, say: Callable[[str], None]
         try:
             while True:
                 try:
-                    fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                    if fcntl is not None:
+                        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
                     break
                 except BlockingIOError:
                     holder = _lock_holder(fd)
@@ -531,17 +538,28 @@ def _swap(
     old: Path,
     say: Callable[[str], None],
 ) -> None:
-    """Put ``staging`` in the place of ``target``; remove what was there."""
+    """Put ``staging`` in the place of ``target``; remove what was there.
+
+    If the first move fails, nothing has moved, and ``staging`` is removed.
+    """
+    try:
+        if previous is None:
+            os.rename(staging, target)
+        else:
+            exchanged = _exchange(staging, target)
+            if not exchanged:
+                os.rename(target, old)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
     if previous is None:
-        os.rename(staging, target)
         _after("renamed")
         return
-    if _exchange(staging, target):
+    if exchanged:
         _after("exchanged")
         os.rename(staging, old)  # the old folder, under the name the next run finishes
         _after("renamed the old folder")
     else:
-        os.rename(target, old)
         _after("moved the old folder aside")
         try:
             os.rename(staging, target)

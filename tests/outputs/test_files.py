@@ -338,3 +338,11 @@ def test_a_file_is_not_a_folder(tmp_path, monkeypatch):
     with pytest.raises(rrp_pin.InvalidValueError) as raised:
         check_output_path("out")
     assert str(raised.value) == "--out = 'out': expected a folder (this is a file)"
+
+
+def test_a_mount_point_is_not_replaced():
+    with pytest.raises(rrp_pin.InvalidValueError) as raised:
+        check_output_path("/proc")
+    assert str(raised.value) == (
+        "--out = '/proc': expected a folder that is not a mount point (give one inside it)"
+    )

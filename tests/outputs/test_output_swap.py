@@ -388,3 +388,17 @@ def test_a_hostile_joint_name_cannot_run_in_a_spreadsheet_and_a_rerun_replaces_t
     assert sorted(second) == sorted(summary["files"]) == sorted(first)
     assert not set(first.values()) & set(second.values())  # every file new
     assert sorted(p.name for p in tmp_path.iterdir()) == ["arm.urdf", "case.toml", "results"]
+
+
+def test_a_swap_whose_first_move_fails_leaves_the_old_folder_and_no_staging(tmp_path, monkeypatch):
+    out = tmp_path / "out"
+    earlier_run(out)
+
+    def busy(first: Path, second: Path) -> bool:
+        raise OSError(16, "Device or resource busy", str(second))
+
+    monkeypatch.setattr(files, "_exchange", busy)
+    with pytest.raises(OSError, match="Device or resource busy"):
+        in_process_run(out, "new")
+    assert state(out) == "old"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
