@@ -16,13 +16,15 @@ One parser
 
 Limits (module constants)
     A file of at most :data:`MAX_URDF_BYTES`, a regular one (:func:`read_urdf` neither
-    blocks on a FIFO nor reads a device); elements nested at most :data:`MAX_XML_DEPTH`
-    deep; at most :data:`MAX_LINKS` links and joints; at most :data:`MAX_CHAIN_DEPTH` joints
-    from the root to any link. Numbers, by magnitude: lengths (origins, shapes, prismatic
-    limits) :data:`MAX_LENGTH_M`, angles (``rpy``, revolute limits) :data:`MAX_ANGLE_RAD`,
-    masses :data:`MAX_MASS_KG`, inertias :data:`MAX_INERTIA_KGM2`, axes and mesh scales
-    :data:`MAX_SCALE`, colours in [0, 1], other numbers urdfdom reads (effort and velocity
-    limits, damping, friction) :data:`MAX_OTHER`. Names have no control characters.
+    blocks on a FIFO nor reads a device); at most :data:`MAX_ELEMENTS` elements, nested at
+    most :data:`MAX_XML_DEPTH` deep; at most :data:`MAX_LINKS` links and joints; at most
+    :data:`MAX_CHAIN_DEPTH` joints from the root to any link. Numbers, by magnitude: lengths
+    (origins, shapes, prismatic limits) :data:`MAX_LENGTH_M`, angles (``rpy``, revolute
+    limits) :data:`MAX_ANGLE_RAD`, masses :data:`MAX_MASS_KG`, inertias
+    :data:`MAX_INERTIA_KGM2`, axes and mesh scales :data:`MAX_SCALE`, colours in [0, 1],
+    other numbers urdfdom reads (effort and velocity limits, damping, friction)
+    :data:`MAX_OTHER`. Names have no control characters. Each refusal is one line, in a
+    :class:`~rrp_pin.errors.ModelLimitError` for a limit.
 """
 
 from __future__ import annotations
@@ -42,6 +44,7 @@ from rrp_pin.errors import ModelBuildError, ModelLimitError
 __all__ = [
     "MAX_ANGLE_RAD",
     "MAX_CHAIN_DEPTH",
+    "MAX_ELEMENTS",
     "MAX_INERTIA_KGM2",
     "MAX_LENGTH_M",
     "MAX_LINKS",
@@ -63,6 +66,10 @@ MAX_URDF_BYTES = 16 * 2**20
 
 MAX_XML_DEPTH = 100
 """Deepest nesting of XML elements (a URDF nests 6 deep; urdfdom's TinyXML recurses)."""
+
+MAX_ELEMENTS = 200_000
+"""Most XML elements: 52 times example-robot-data's most (tiago_dual, 3,851); a file of
+4 million empty elements would take 6 s to read, 200,000 take 0.3 s."""
 
 MAX_LINKS = 1000
 """Most links (and most joints) in a URDF: 7 times example-robot-data's largest (tiago_dual,
@@ -163,16 +170,22 @@ def parse_urdf(text: str, source: str) -> ET.Element:
         If the text is not XML (the message gives the line and column), has a DOCTYPE or a
         processing instruction, nests elements deeper than :data:`MAX_XML_DEPTH`, or its
         root is not ``<robot>``.
+    ModelLimitError
+        If it is longer than :data:`MAX_URDF_BYTES` or has more than :data:`MAX_ELEMENTS`
+        elements.
     """
     if len(text) > MAX_URDF_BYTES:
         raise ModelLimitError(source, "the text", len(text) / 2**20, MAX_URDF_BYTES / 2**20, "MiB")
     builder = ET.TreeBuilder()
     parser = expat.ParserCreate()  # no namespace_separator: "a:link" stays "a:link"
-    depth = 0
+    depth = count = 0
 
     def start(tag: str, attributes: dict[str, str]) -> None:
-        nonlocal depth
-        depth += 1
+        nonlocal depth, count
+        depth, count = depth + 1, count + 1
+        if count > MAX_ELEMENTS:
+            what = f"the number of XML elements, counted until line {parser.CurrentLineNumber},"
+            raise ModelLimitError(source, what, count, MAX_ELEMENTS)
         if depth > MAX_XML_DEPTH:
             raise _RefusedError(f"elements nested deeper than {MAX_XML_DEPTH} (<{tag}>)")
         builder.start(tag, attributes)

@@ -144,3 +144,15 @@ def test_a_file_past_the_size_limit_is_refused_unread(tmp_path):
         rrp_pin.ModelBuildError, match=r"big.urdf: not UTF-8 text \(byte \d+ is 0xff\)$"
     ):
         read_urdf(urdf)
+
+
+def test_a_flood_of_elements_is_refused_when_the_limit_is_passed():
+    flood = "<a/>\n" * (urdf_check.MAX_ELEMENTS + 10)
+    start = time.perf_counter()
+    with pytest.raises(
+        ModelLimitError,
+        match=r"^cannot build a model from a.urdf: the number of XML elements, counted until "
+        r"line \d+, is 200001, beyond the 200000 rrp-pin accepts$",
+    ):
+        check_urdf(GOOD.replace("</robot>", flood + "</robot>"), "a.urdf")
+    assert time.perf_counter() - start < 5.0  # 0.3 s measured
