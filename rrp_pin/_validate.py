@@ -28,6 +28,9 @@ MAX_LENGTH_M = 10.0
 
 # Bounds on the other numbers of a case: far beyond any arm, and small enough that no
 # effort, square or quotient downstream overflows (a force of 1e308 N did).
+MIN_NONZERO = 1e-30
+"""Smallest size of a non-zero force, moment, gravity or mass component (SI): a subnormal
+one (``5e-324``) overflowed the ratios of the sizing and the quasi-static verdict."""
 MAX_MASS_KG = 1e5
 """Largest link mass [kg]."""
 MAX_FORCE_N = 1e6
@@ -40,8 +43,8 @@ SPEED_RANGE_MPS = (1e-6, 100.0)
 """Smallest and largest ``v_max`` [m/s]."""
 ACCEL_RANGE_MPS2 = (1e-6, 1e4)
 """Smallest and largest ``a_max`` [m/s^2]."""
-RATE_RANGE_HZ = (1e-6, 1e7)
-"""Smallest and largest sampling rate [Hz] (the number of samples has its own cap)."""
+MIN_RATE_HZ = 1e-6
+"""Smallest sampling rate [Hz]; the largest is set by the cap on the number of samples."""
 MAX_DWELL_S = 1e6
 """Longest rest at a via point [s] (11.6 days)."""
 EFFORT_LIMIT_RANGE = (1e-6, 1e9)
@@ -135,6 +138,7 @@ def check_range(
     most: float,
     unit: str,
     least: float = 0.0,
+    zero_ok: bool = False,
     why: str = "",
 ) -> None:
     """Refuse a number, or a tuple with an element, larger than ``most`` in size.
@@ -151,6 +155,8 @@ def check_range(
         The unit of ``most`` and ``least`` in the message.
     least
         The smallest size allowed for a non-zero number (0: no lower bound).
+    zero_ok
+        Whether the message says that 0 is allowed too (it is never refused here).
     why
         Optional hint for the message.
 
@@ -168,8 +174,12 @@ def check_range(
         )
         raise InvalidValueError(name, value, expected, why)
     if least > 0 and any(0 < size < least for size in sizes):
-        expected = f"numbers of at least {least:g} {unit}" if many else f"at least {least:g} {unit}"
-        raise InvalidValueError(name, value, expected, why)
+        expected = (
+            f"numbers of at least {least:g} {unit} in size"
+            if many
+            else f"at least {least:g} {unit}"
+        )
+        raise InvalidValueError(name, value, ("0 or " if zero_ok else "") + expected, why)
 
 
 def _as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:

@@ -27,7 +27,7 @@ SEED_FORCE_N: tuple[float, float, float] = (15.0, -20.0, 15.0)
 
 Vector = tuple[float, float, float]
 
-_OVERFLOW = "larger numbers overflow the efforts"
+_OVERFLOW = "numbers beyond these overflow the efforts"
 
 
 def _vector(name: str, value: object) -> Vector:
@@ -57,13 +57,19 @@ class Case:
     path: its force defaults to zero (gravity alone), and it needs ``end_m`` or
     ``move_m`` (not both). Every number is checked when the case is made, and refused
     with an :class:`~rrp_pin.errors.InvalidValueError` that names it: NaN and infinity,
-    and numbers beyond the bounds of :mod:`rrp_pin._validate` (lengths and coordinates
-    up to 10 m, masses up to 1e5 kg, forces and moments up to 1e6 N and N·m per
-    component, gravity up to 1e3 m/s^2, ``v_max`` in [1e-6, 100] m/s, ``a_max`` in
-    [1e-6, 1e4] m/s^2, ``rate`` in [1e-6, 1e7] Hz, ``dwell`` up to 1e6 s, effort limits
-    in [1e-6, 1e9], start joint values up to 1e3 rad or m), more than
-    :data:`~rrp_pin.motion.task.MAX_VIA_POINTS` via points and more than 10^6 grid
-    samples. NumPy numbers are taken wherever Python numbers are.
+    and numbers beyond the bounds of :mod:`rrp_pin._validate`, none of which normal use
+    comes near:
+
+    - lengths and coordinates up to 10 m in size (larger ones read as millimetres);
+    - masses up to 1e5 kg, force and moment components up to 1e6 N and N·m, gravity
+      components up to 1e3 m/s^2, each 0 or at least 1e-30 in size;
+    - ``v_max`` in [1e-6, 100] m/s, ``a_max`` in [1e-6, 1e4] m/s^2, ``rate`` at least
+      1e-6 Hz, ``dwell`` up to 1e6 s, effort limits in [1e-6, 1e9] N·m or N, start joint
+      values up to 1e3 rad or m;
+    - at most :data:`~rrp_pin.motion.task.MAX_VIA_POINTS` (1000) via points and 10^6
+      grid samples (``rate`` times the task's duration; the switch times come on top).
+
+    NumPy numbers are taken wherever Python numbers are.
 
     Attributes
     ----------
@@ -176,15 +182,14 @@ class Case:
 
     def _check_bounds(self) -> None:
         """Refuse numbers so large (or small) that the analysis would overflow."""
-        check_range("force", self.force_world, most=v.MAX_FORCE_N, unit="N", why=_OVERFLOW)
-        check_range("moment", self.moment_world, most=v.MAX_MOMENT_NM, unit="N·m", why=_OVERFLOW)
-        check_range(
-            "gravity", self.gravity_world, most=v.MAX_GRAVITY_MPS2, unit="m/s^2", why=_OVERFLOW
-        )
+        tiny = {"least": v.MIN_NONZERO, "zero_ok": True, "why": _OVERFLOW}
+        check_range("force", self.force_world, most=v.MAX_FORCE_N, unit="N", **tiny)
+        check_range("moment", self.moment_world, most=v.MAX_MOMENT_NM, unit="N·m", **tiny)
+        check_range("gravity", self.gravity_world, most=v.MAX_GRAVITY_MPS2, unit="m/s^2", **tiny)
         for name, value, (least, most), unit in (
             ("v_max", self.v_max_mps, v.SPEED_RANGE_MPS, "m/s"),
             ("a_max", self.a_max_mps2, v.ACCEL_RANGE_MPS2, "m/s^2"),
-            ("rate", self.rate_hz, v.RATE_RANGE_HZ, "Hz"),
+            ("rate", self.rate_hz, (v.MIN_RATE_HZ, math.inf), "Hz"),  # most: the sample cap
         ):
             check_range(name, value, most=most, least=least, unit=unit)
         check_range("dwell", self.dwell_s, most=v.MAX_DWELL_S, unit="s")
@@ -194,7 +199,7 @@ class Case:
         if isinstance(self.arm, ArmParams):
             for name in ("m1", "m2", "m3"):
                 mass = getattr(self.arm, name)
-                check_range(name, mass, most=v.MAX_MASS_KG, unit="kg", why=_OVERFLOW)
+                check_range(name, mass, most=v.MAX_MASS_KG, unit="kg", **tiny)
             return
         if self.arm.q_start is not None:
             check_range(

@@ -133,10 +133,33 @@ def test_a_long_value_or_key_gives_a_short_line(tmp_path):
 BOUNDS = [
     (
         "arm",
+        "m3",
+        1e-30,
+        5e-324,
+        "expected 0 or at least 1e-30 kg (numbers beyond these overflow the efforts)",
+    ),
+    (
+        "load",
+        "force",
+        [0, 0, 1e-30],
+        [0, 0, 1e-320],
+        "expected 0 or numbers of at least 1e-30 N "
+        "in size (numbers beyond these overflow the efforts)",
+    ),
+    (
+        "load",
+        "gravity",
+        [0, 0, 0],
+        [0, 0, -5e-324],
+        "expected 0 or numbers of at least 1e-30 "
+        "m/s^2 in size (numbers beyond these overflow the efforts)",
+    ),
+    (
+        "arm",
         "m2",
         1e5,
         1.0001e5,
-        "expected at most 100000 kg (larger numbers overflow the efforts)",
+        "expected at most 100000 kg (numbers beyond these overflow the efforts)",
     ),
     (
         "arm",
@@ -151,35 +174,42 @@ BOUNDS = [
         "force",
         [1e6, -1e6, 0],
         [0, -1.01e6, 0],
-        "expected numbers of at most 1e+06 N in size (larger numbers overflow the efforts)",
+        "expected numbers of at most 1e+06 N in size (numbers beyond these overflow the efforts)",
     ),
     (
         "load",
         "moment",
         [1e6, 0, 0],
         [0, 0, 2e6],
-        "expected numbers of at most 1e+06 N·m in size (larger numbers overflow the efforts)",
+        "expected numbers of at most 1e+06 N·m in size (numbers beyond these overflow the efforts)",
     ),
     (
         "load",
         "gravity",
         [0, 0, -1e3],
         [0, 0, -1e4],
-        "expected numbers of at most 1000 m/s^2 in size (larger numbers overflow the efforts)",
+        "expected numbers of at most 1000 m/s^2 in size (numbers beyond these overflow the "
+        "efforts)",
     ),
     ("profile", "v_max", 100.0, 101.0, "expected at most 100 m/s"),
     ("profile", "v_max", 1e-6, 9e-7, "expected at least 1e-06 m/s"),
     ("profile", "a_max", 1e4, 1.1e4, "expected at most 10000 m/s^2"),
     ("profile", "a_max", 1e-6, 1e-300, "expected at least 1e-06 m/s^2"),
     ("profile", "rate", 1e-6, 5e-324, "expected at least 1e-06 Hz"),
-    ("profile", "rate", 1e7, 1e308, "expected at most 1e+07 Hz"),
+    (
+        "profile",
+        "rate",
+        1e-6,
+        1e308,
+        "samples) (lower the rate, or raise v_max and a_max if the move is slower than meant)",
+    ),
     ("profile", "dwell", 1e6, 1.5e6, "expected at most 1e+06 s"),
     (
         "limits",
         "effort",
         [1e9, 1e-6, 1],
         [1, 1e-7, 1],
-        "expected numbers of at least 1e-06 N·m or N",
+        "expected numbers of at least 1e-06 N·m or N in size",
     ),
     (
         "limits",
@@ -234,10 +264,10 @@ NUMBER_KEYS = [
 ]
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=100, deadline=None)
 @given(
     where=st.sampled_from(NUMBER_KEYS),
-    exponent=st.integers(-320, 308),
+    exponent=st.integers(-324, 308),
     sign=st.sampled_from([1.0, -1.0]),
     element=st.integers(0, 2),
 )
@@ -411,6 +441,6 @@ def test_bounds_are_the_documented_numbers():
     )
     assert _validate.SPEED_RANGE_MPS == (1e-6, 100.0)
     assert _validate.ACCEL_RANGE_MPS2 == (1e-6, 1e4)
-    assert _validate.RATE_RANGE_HZ == (1e-6, 1e7)
+    assert _validate.MIN_RATE_HZ == 1e-6
     assert (_validate.MAX_DWELL_S, _validate.EFFORT_LIMIT_RANGE) == (1e6, (1e-6, 1e9))
     assert _validate.MAX_JOINT_VALUE == 1e3
