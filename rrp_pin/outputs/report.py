@@ -90,6 +90,11 @@ def _case_section(analysis: Analysis) -> list[str]:
     points = task.points_m
     rows += [
         ("tip force F (world axes, on the arm)", vec(case.force_world), "N"),
+        *(
+            [("tip moment M (world axes, on the arm)", vec(case.moment_world), "N·m")]
+            if any(case.moment_world)
+            else []
+        ),
         ("gravity g", vec(case.gravity_world), "m/s²"),
         ("path start P0", vec(round_off(points[0]), 1e3), "mm"),
         *((f"via point P{k}", vec(round_off(p), 1e3), "mm") for k, p in enumerate(points[1:-1], 1)),

@@ -115,10 +115,11 @@ def capacity_section(analysis: Analysis) -> list[str]:
         else f" The force's safety factor (capacity along F / |F|) is at least "
         f"{np.nanmin(safety):.3g}."
     )
+    bias = "g(q) − J_wᵀ M" if any(analysis.case.moment_world) else "g(q)"
     return [
         "## Force capability",
         "",
-        "The tip forces the actuators can hold, |g(q) − Jᵀ F| ≤ limit joint by joint (limits",
+        f"The tip forces the actuators can hold, |{bias} − Jᵀ F| ≤ limit joint by joint (limits",
         "from the URDF or `[limits]`), form a polytope; its size along the case's force",
         f"(direction ({u})), its smallest size in any direction (the nearest face), and the",
         "same with the motion's inertial efforts added to gravity (what is left while the",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import re
 
 import numpy as np
@@ -81,7 +82,7 @@ def test_peaks_table_gives_value_and_time(seed_analysis, seed_report):
     cells = {row[0]: row[1:] for row in peaks[2:]}
     assert cells["τ2 (N·mm)"] == ["1839.4 at 0.000 s", "-2132.4 at 2.380 s", "-602.0 at 2.380 s"]
     assert cells["f3 (N)"][1] == "-15.000 at 0.000 s"
-    assert cells["τ1 (N·mm)"][0] == "0.0 at 0.000 s"
+    assert cells["τ1 (N·mm)"][0] == "0.0 at —"  # zero all along: no time
 
 
 def test_seed_comparison_lists_each_disagreeing_cell_with_its_erratum(seed_analysis, seed_report):
@@ -190,3 +191,12 @@ def test_the_capability_section_gives_the_weakest_points(seed_analysis, seed_rep
         seed_analysis.joint_names[capacity.every_direction_joint[i]],
     ]
     assert "![Force capability" in seed_report
+
+
+def test_a_tip_moment_is_in_the_case_table_and_the_capability_bias(seed_report):
+    case = dataclasses.replace(rrp_pin.seed_case(), moment_world=(0.0, 0.0, -10.0))
+    report = rrp_pin.report_markdown(rrp_pin.analyze(case))
+    assert "| tip moment M (world axes, on the arm) | (0, 0, -10) | N·m |" in report
+    assert "|g(q) − J_wᵀ M − Jᵀ F| ≤ limit" in report
+    assert "tip moment" not in seed_report
+    assert "|g(q) − Jᵀ F| ≤ limit" in seed_report
