@@ -600,7 +600,7 @@ def test_equations_flag_writes_the_page_for_a_robot_and_says_what_it_snapped(tmp
     page = (tmp_path / "out" / "equations.md").read_text()
     assert page.startswith("# Equations of the mimic2\n")
     assert "| $\\theta_{2}$ | `j2`, revolute joint [rad] |  |" in page
-    assert "`joint t origin rpy[2]: 1.5707963 -> pi/2" in page
+    assert "`joint t origin rpy[2]: 1.5707963 → pi/2" in page
     report = (tmp_path / "out" / "report.md").read_text()
     assert "The same on its own page: [equations.md](equations.md)." in report
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())

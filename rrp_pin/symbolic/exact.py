@@ -54,7 +54,7 @@ class Snap:
     change_rad: float
 
     def __str__(self) -> str:
-        return f"{self.where}: {self.text} -> {self.snapped} (changed by {self.change_rad:.2g} rad)"
+        return f"{self.where}: {self.text} → {self.snapped} (changed by {self.change_rad:.2g} rad)"
 
 
 @dataclass

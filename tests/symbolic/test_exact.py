@@ -53,7 +53,7 @@ def test_a_urdf_right_angle_is_snapped_and_logged(caplog):
     assert snap.snapped == "pi/2"
     assert snap.change_rad == pytest.approx(abs(1.57079632679 - math.pi / 2), rel=1e-3)
     assert numbers.largest_change_rad == snap.change_rad
-    assert "joint j origin rpy[1]: 1.57079632679 -> pi/2" in caplog.text
+    assert "joint j origin rpy[1]: 1.57079632679 → pi/2" in caplog.text
 
 
 def test_every_multiple_of_pi_over_n_is_snapped_from_its_float():
