@@ -17,8 +17,9 @@ One parser
 Limits (module constants)
     A file of at most :data:`MAX_URDF_BYTES`, a regular one (:func:`read_urdf` neither
     blocks on a FIFO nor reads a device); at most :data:`MAX_ELEMENTS` elements, nested at
-    most :data:`MAX_XML_DEPTH` deep; at most :data:`MAX_LINKS` links and joints; at most
-    :data:`MAX_CHAIN_DEPTH` joints from the root to any link. Numbers, by magnitude: lengths
+    most :data:`MAX_XML_DEPTH` deep; at most :data:`MAX_LINKS` links and joints, of them at
+    most :data:`MAX_DRIVEN_JOINTS` driven; at most :data:`MAX_CHAIN_DEPTH` joints from the
+    root to any link. Numbers, by magnitude: lengths
     (origins, shapes, prismatic limits) :data:`MAX_LENGTH_M`, angles (``rpy``, revolute
     limits) :data:`MAX_ANGLE_RAD`, masses :data:`MAX_MASS_KG`, inertias
     :data:`MAX_INERTIA_KGM2`, axes and mesh scales :data:`MAX_SCALE`, colours in [0, 1],
@@ -44,6 +45,7 @@ from rrp_pin.errors import ModelBuildError, ModelLimitError
 __all__ = [
     "MAX_ANGLE_RAD",
     "MAX_CHAIN_DEPTH",
+    "MAX_DRIVEN_JOINTS",
     "MAX_ELEMENTS",
     "MAX_INERTIA_KGM2",
     "MAX_LENGTH_M",
@@ -74,6 +76,12 @@ MAX_ELEMENTS = 200_000
 MAX_LINKS = 1000
 """Most links (and most joints) in a URDF: 7 times example-robot-data's largest (tiago_dual,
 130 links); a chain of 10,000 is refused in half a second instead of crashing Pinocchio."""
+
+MAX_DRIVEN_JOINTS = 200
+"""Most driven joints (revolute, continuous, prismatic; mimic ones not counted): twice
+example-robot-data's most (tiago_dual, 101). Pinocchio's ``Data`` holds four n x n x n
+tensors of second derivatives: 256 MB at 200 joints, 4 GB (and 9 s) at 500, and at 1,000 the
+process is killed for its memory."""
 
 MAX_CHAIN_DEPTH = 500
 """Most joints (fixed ones too) from the root to a link: Pinocchio's recursive reading of the
@@ -396,11 +404,14 @@ def _check_names(root: ET.Element, source: str) -> None:
 
 
 def _check_tree(root: ET.Element, source: str) -> None:
-    """At most MAX_LINKS links and joints, one parent a link, no loop, no chain too deep."""
+    """Links, joints, driven joints and chains within the limits; one parent a link, no loop."""
     links, joints = root.findall("link"), root.findall("joint")
     for kind, elements in (("links", links), ("joints", joints)):
         if len(elements) > MAX_LINKS:
             raise ModelLimitError(source, f"the number of {kind}", len(elements), MAX_LINKS)
+    driven = [j for j in joints if j.get("type") in _DRIVEN and j.find("mimic") is None]
+    if len(driven) > MAX_DRIVEN_JOINTS:
+        raise ModelLimitError(source, "the number of driven joints", len(driven), MAX_DRIVEN_JOINTS)
     parent_of: dict[str, tuple[str, str]] = {}
     for joint in joints:
         parent, child = joint.find("parent"), joint.find("child")
@@ -440,12 +451,12 @@ def check_urdf(text: str, source: str) -> ET.Element:
     """Check a URDF before Pinocchio reads it; return its root element.
 
     Refuses what :func:`parse_urdf` refuses; control characters in names; trees past
-    :data:`MAX_LINKS` or :data:`MAX_CHAIN_DEPTH`, links with two parents and loops;
-    numbers urdfdom would read otherwise or not at all, non-finite ones and ones past the
-    module's bounds (in origins, axes, shapes, colours, masses, inertias, limits, mimic
-    rules, dynamics); negative masses, moments of inertia, efforts and velocities, zero
-    joint axes and lower limits above upper ones. Give Pinocchio :func:`canonical_text` of
-    the returned root.
+    :data:`MAX_LINKS`, :data:`MAX_DRIVEN_JOINTS` or :data:`MAX_CHAIN_DEPTH`, links with two
+    parents and loops; numbers urdfdom would read otherwise or not at all, non-finite ones
+    and ones past the module's bounds (in origins, axes, shapes, colours, masses, inertias,
+    limits, mimic rules, dynamics); negative masses, moments of inertia, efforts and
+    velocities, zero joint axes and lower limits above upper ones. Give Pinocchio
+    :func:`canonical_text` of the returned root.
 
     Raises
     ------

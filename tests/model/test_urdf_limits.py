@@ -75,7 +75,22 @@ def test_a_chain_deeper_than_the_limit_is_refused_before_pinocchio(tmp_path):
     ) as caught:
         check_urdf(_chain(depth, kind="fixed"), "chain.urdf")
     assert (caught.value.value, caught.value.limit) == (depth, urdf_check.MAX_CHAIN_DEPTH)
-    check_urdf(_chain(urdf_check.MAX_CHAIN_DEPTH), "chain.urdf")
+    check_urdf(_chain(urdf_check.MAX_CHAIN_DEPTH, kind="fixed"), "chain.urdf")
+
+
+def test_more_driven_joints_than_the_limit_are_refused_before_pinocchio_allocates(tmp_path):
+    # 1,000 driven joints: Pinocchio's Data would take 32 GB; 201: refused, 200 load.
+    urdf = tmp_path / "chain.urdf"
+    urdf.write_text(_chain(urdf_check.MAX_DRIVEN_JOINTS + 1))
+    with pytest.raises(
+        ModelLimitError,
+        match=r"chain.urdf: the number of driven joints is 201, beyond the 200 rrp-pin accepts$",
+    ):
+        load_robot(RobotSpec(urdf=str(urdf)))
+    one_mimic = _chain(urdf_check.MAX_DRIVEN_JOINTS + 1).replace(
+        "</joint>", '<mimic joint="j1"/></joint>', 1
+    )
+    check_urdf(one_mimic, "chain.urdf")  # a mimic joint is not driven
 
 
 @pytest.mark.parametrize(
