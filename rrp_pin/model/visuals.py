@@ -1,15 +1,15 @@
 """A robot's visual geometry for the scene, which never costs the analysis.
 
 Mesh files are looked up before Pinocchio loads them: ``package://pkg/rest`` in each
-package directory (``<dir>/pkg/rest``) and in the package that holds the URDF (a folder
-``pkg`` above it), other paths relative to the URDF's folder. A mesh is read only from
-inside the URDF's folder, a package directory or that package, after symbolic links and
-``..`` are resolved, only if it is a regular file, and only up to :data:`MAX_MESH_BYTES` a
-file and :data:`MAX_MESHES_BYTES` in all; at most :data:`MAX_VISUALS` visuals are drawn.
-Pinocchio is given each mesh by its resolved path, so it opens the file that was checked.
-Any other mesh is left out of the visuals (its link is drawn without it) with a one-line
-note saying which file and why; if Pinocchio still fails, the scene is drawn without the
-robot's visuals, again with a note.
+package directory (``<dir>/pkg/rest``) and in the package that holds the URDF (its folder,
+or one or two levels above it, named ``pkg``), other paths relative to the URDF's folder. A
+mesh is read only from inside the URDF's folder, a package directory or that package, after
+symbolic links and ``..`` are resolved, only if it is a regular file, and only up to
+:data:`MAX_MESH_BYTES` a file and :data:`MAX_MESHES_BYTES` in all; at most
+:data:`MAX_VISUALS` visuals are drawn. Pinocchio is given each mesh by its resolved path,
+so it opens the file that was checked. Any other mesh is left out of the visuals (its link
+is drawn without it) with a one-line note saying which file and why; if Pinocchio still
+fails, the scene is drawn without the robot's visuals, again with a note.
 """
 
 from __future__ import annotations
@@ -45,6 +45,9 @@ MAX_VISUALS = 2000
 (tiago_dual, 111); the scene's time grows with each."""
 
 
+_PACKAGE_LEVELS = 2  # pkg/urdf/arm.urdf, pkg/urdf/variant/arm.urdf: no folder further up
+
+
 class MeshLookup:
     """Where a URDF's mesh files may be read from, and which file a ``filename`` names.
 
@@ -65,7 +68,8 @@ class MeshLookup:
         if filename.startswith("package://"):
             rest = filename.removeprefix("package://")
             package, _, inside = rest.partition("/")
-            own = [a for a in (self.folder, *self.folder.parents) if a.name == package]
+            near = (self.folder, *self.folder.parents)[: _PACKAGE_LEVELS + 1]
+            own = [a for a in near if a.name == package]
             return [(d / rest, (d,)) for d in self.package_dirs] + [(a / inside, (a,)) for a in own]
         plain = Path(filename.removeprefix("file://"))
         path = plain if plain.is_absolute() else self.folder / plain

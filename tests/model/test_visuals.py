@@ -102,6 +102,16 @@ def test_a_mesh_outside_the_urdf_folder_and_package_dirs_is_not_read(tmp_path, f
     assert notes == (f"mesh {filename} of link arm {OUTSIDE_NOTE}",)
 
 
+def test_the_package_holding_the_urdf_is_at_most_two_folders_up(tmp_path):
+    (tmp_path / "home" / "secret").mkdir(parents=True)
+    (tmp_path / "home" / "secret" / "part.stl").write_text(CUBE_STL)
+    filename = "package://home/secret/part.stl"
+    assert _robot_at(tmp_path / "home" / "a" / "b", filename)[0] == ("arm_0",)
+    names, notes = _robot_at(tmp_path / "home" / "a" / "b" / "c", filename)
+    assert names == ()
+    assert notes[0].startswith(f"mesh {filename} of link arm not found")
+
+
 def test_a_symbolic_link_out_of_the_urdf_folder_is_not_followed(tmp_path):
     (tmp_path / "secret").mkdir()
     (tmp_path / "secret" / "part.stl").write_text(CUBE_STL)
