@@ -265,28 +265,33 @@ class Devtools:
             code: int | str = self._process.wait(_CLOSE_GRACE_S)
         except subprocess.TimeoutExpired:
             code = "its pipe"  # it closed the pipe but runs on
-        try:
-            self._errors.seek(0)
-            last = (self._errors.read().strip().splitlines() or ["no message"])[-1]
-        except (ValueError, OSError):  # closed meanwhile: the browser was stopped
-            last = "stopped"
+        with self._lock:  # not closed while read (see _remove_work)
+            try:
+                self._errors.seek(0)
+                last = (self._errors.read().strip().splitlines() or ["no message"])[-1]
+            except ValueError:  # closed: the browser was stopped meanwhile
+                last = "stopped"
+            except OSError as error:
+                last = f"its messages cannot be read ({error.strerror})"
         return RenderError(f"{self.chromium} exited {code} without a picture: {last}")
 
     def close(self) -> None:
         """Stop Chromium and remove its work folder (profile, pages, its temp files).
 
         Chromium is asked to close (``Browser.close``, and the end of its command pipe),
-        so that it removes what it made; if it is not gone within 2 s, its process group
-        is killed. The reader thread sees the pipe close and ends. Calling it again does
-        nothing.
+        so that it removes what it made (it takes 0.05 s here); if it is not gone within
+        2 s, or a command is stuck in the pipe as long, its process group is killed. The
+        reader thread then sees the pipe close and ends. Calling it again does nothing.
         """
         if self._stopped:
             return
         self._stopped = True
-        if self._write_lock.acquire(timeout=_CLOSE_GRACE_S):  # a writer may be stuck
+        asked = self._write_lock.acquire(timeout=_CLOSE_GRACE_S)  # else a writer is stuck
+        if asked:
             try:
                 if self._out is not None:
                     goodbye = {"id": 0, "method": "Browser.close", "params": {}}
+                    os.set_blocking(self._out, False)  # a full pipe: no wait, the kill below
                     with contextlib.suppress(OSError):
                         os.write(self._out, json.dumps(goodbye).encode("utf-8") + b"\0")
                     os.close(self._out)
@@ -294,7 +299,7 @@ class Devtools:
             finally:
                 self._write_lock.release()
         try:
-            self._process.wait(_CLOSE_GRACE_S)
+            self._process.wait(_CLOSE_GRACE_S if asked else 0)
         except subprocess.TimeoutExpired:  # not reaped yet: the group id is still its own
             with contextlib.suppress(ProcessLookupError, PermissionError):
                 os.killpg(self._process.pid, signal.SIGKILL)
@@ -307,7 +312,8 @@ class Devtools:
         self._remove_work()
 
     def _remove_work(self) -> None:
-        self._errors.close()
+        with self._lock:
+            self._errors.close()
         shutil.rmtree(self.work, ignore_errors=True)
 
     def _read(self, fd: int) -> None:
