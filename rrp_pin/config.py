@@ -17,7 +17,7 @@ from pathlib import Path
 
 from rrp_pin._validate import is_real_number
 from rrp_pin.case import Case
-from rrp_pin.errors import ConfigError, InvalidValueError, abbreviate
+from rrp_pin.errors import MAX_VALUE_CHARS, ConfigError, InvalidValueError, abbreviate
 from rrp_pin.model.params import ArmParams
 from rrp_pin.model.robot import RobotSpec
 from rrp_pin.motion.task import Task
@@ -46,6 +46,11 @@ def _suggest(word: str, choices: list[str]) -> str:
 
 
 _is_number = is_real_number
+
+
+def _short(name: str) -> str:
+    """A table name for a message, cut as :func:`~rrp_pin.errors.abbreviate` cuts values."""
+    return abbreviate(name)[1:-1] if len(repr(name)) <= MAX_VALUE_CHARS else abbreviate(name)[1:]
 
 
 def _check_type(name: str, spec: KeySpec, value: object) -> object:
@@ -147,7 +152,7 @@ def parse_config(data: dict[str, object], source: str = "config") -> Case:
         if table not in SCHEMA:
             raise ConfigError(
                 source,
-                f"unknown table [{abbreviate(table)[1:-1]}]",
+                f"unknown table [{_short(table)}]",
                 _suggest(table, list(SCHEMA)) + "valid tables: " + ", ".join(SCHEMA),
             )
         if not isinstance(content, dict):

@@ -23,7 +23,7 @@ from hypothesis import strategies as st
 import rrp_pin
 from rrp_pin import _validate, cli
 from rrp_pin.case import SEED_FORCE_N, SEED_MOVE_M, Case
-from rrp_pin.config import MAX_CONFIG_BYTES, SCHEMA, load_config, parse_config
+from rrp_pin.config import MAX_CONFIG_BYTES, SCHEMA, case_as_config, load_config, parse_config
 from rrp_pin.errors import ConfigError, InvalidValueError, RRPError
 from rrp_pin.motion.sampling import grid_count
 from rrp_pin.motion.task import MAX_VIA_POINTS
@@ -125,6 +125,12 @@ def test_a_long_value_or_key_gives_a_short_line(tmp_path):
         load_config(config)
     assert len(str(info.value)) < len(str(config)) + 250
     assert "fff..." in str(info.value)
+    with pytest.raises(ConfigError) as info:
+        parse_config({"t" * 100_000: {}}, "c.toml")
+    assert str(info.value) == (
+        f"c.toml: unknown table [{'t' * 76}...]; valid tables: arm, load, path, profile, robot, "
+        "limits"
+    )
 
 
 # --- Bounds on every number --------------------------------------------------------------
@@ -444,3 +450,23 @@ def test_bounds_are_the_documented_numbers():
     assert _validate.MIN_RATE_HZ == 1e-6
     assert (_validate.MAX_DWELL_S, _validate.EFFORT_LIMIT_RANGE) == (1e6, (1e-6, 1e9))
     assert _validate.MAX_JOINT_VALUE == 1e3
+
+
+def test_the_sizes_of_large_runs_stay_accepted():
+    duration = Case().task().duration_s  # scripts/large_runs.py: SEED_DURATION_S
+    assert duration == pytest.approx(2.3797916666666667, rel=1e-15)
+    for samples in (100_000, 1_000_000):
+        case = parse_config({"profile": {"rate": (samples - 1) / duration}})
+        assert case.task().sample_times(case.rate_hz).size == samples + 2  # with t1 and t2
+    with pytest.raises(InvalidValueError, match=r"^\[profile\] rate = .*at most 1e\+06 samples"):
+        parse_config({"profile": {"rate": 1_000_001 / duration}})
+
+
+def test_a_robot_move_reads_back_as_its_end():
+    case = parse_config({"robot": UR5, "path": {"move": [0.0, 0.05, 0.0]}})
+    task = case.task(home_tip_m=[0.4, 0.1, 0.3])
+    data = case_as_config(case, task)
+    assert data["path"] == {"start": [0.4, 0.1, 0.3], "end": pytest.approx([0.4, 0.15, 0.3])}
+    assert data["load"]["force"] == [0.0, 0.0, 0.0]
+    assert parse_config(data).end_m == pytest.approx((0.4, 0.15, 0.3))
+    assert case_as_config(case)["path"] == {"move": [0.0, 0.05, 0.0]}
