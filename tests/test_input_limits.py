@@ -470,3 +470,58 @@ def test_a_robot_move_reads_back_as_its_end():
     assert data["load"]["force"] == [0.0, 0.0, 0.0]
     assert parse_config(data).end_m == pytest.approx((0.4, 0.15, 0.3))
     assert case_as_config(case)["path"] == {"move": [0.0, 0.05, 0.0]}
+
+
+ISSUE_23_CONFIGS = {
+    "force": (
+        "[load]\nforce = [1e308, 1e308, 0]\n",
+        "[load] force = (1e+308, 1e+308, 0.0): expected numbers of at most 1e+06 N in size "
+        "(numbers beyond these overflow the efforts)",
+    ),
+    "gravity": (
+        "[load]\ngravity = [0, 0, -1e300]\n",
+        "[load] gravity = (0.0, 0.0, -1e+300): expected numbers of at most 1000 m/s^2 in size "
+        "(numbers beyond these overflow the efforts)",
+    ),
+    "mass": (
+        "[arm]\nm1 = 1e308\n",
+        "[arm] m1 = 1e+308: expected at most 100000 kg (numbers beyond these overflow the efforts)",
+    ),
+    "speed": (
+        "[profile]\nv_max = 1e300\na_max = 1e300\n",
+        "[profile] v_max = 1e+300: expected at most 100 m/s",
+    ),
+    "limits": (
+        "[limits]\neffort = [1e308, 1e308, 1e308]\n",
+        "[limits] effort = (1e+308, 1e+308, 1e+308): expected numbers of at most 1e+09 N·m or N "
+        "in size",
+    ),
+    "rate": (
+        "[profile]\nrate = 1e308\n",
+        "[profile] rate = 1e+308: expected at most 4.2e+05 Hz for",
+    ),
+    "robot without an end": (
+        '[robot]\nexample_robot_data = "ur5"\n',
+        "case.toml: a [robot] path needs an end, and [path] has no end or move; add [path] end",
+    ),
+    "just out of reach": (
+        "[path]\nstart = [0.12, 0.0, 0.125]\nend = [0.125000001, 0.0, 0.125]\n",
+        "point (125, 0, 125) mm at t = 0.7301 s is out of reach: it needs s3 just above 125 mm "
+        "but the stroke is [0, 125] mm; move the point or change a2/s3_max",
+    ),
+}
+
+
+@pytest.mark.parametrize(
+    ("text", "message"), ISSUE_23_CONFIGS.values(), ids=ISSUE_23_CONFIGS.keys()
+)
+def test_the_configs_of_issue_23_exit_2_with_one_line(tmp_path, monkeypatch, text, message):
+    monkeypatch.chdir(tmp_path)
+    Path("case.toml").write_text(text)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)  # NumPy's overflow warnings
+        status, errors = _refusal(Path("case.toml"), tmp_path)
+    assert status == 2
+    assert len(errors) == 1
+    assert errors[0].startswith(f"error: {message}")
+    assert not (tmp_path / "out").exists()
