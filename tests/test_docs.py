@@ -269,7 +269,7 @@ def test_the_readme_names_every_file_of_the_seed_run_and_every_summary_key(seed_
 
 def _readme_toml() -> str:
     text = README.read_text(encoding="utf-8")
-    after = text[text.index("Every key is optional") :]
+    after = text[text.index("This file is the seed case itself") :]
     return re.search(r"```toml\n(.*?)```", after, flags=re.DOTALL)[1]
 
 
@@ -292,21 +292,24 @@ def test_the_readmes_explicit_config_is_exactly_the_seed_case(seed_analysis):
 def test_the_readmes_quasi_static_figures_are_a_runs(seed_analysis):
     text = " ".join(README.read_text(encoding="utf-8").split())
     match = re.search(
-        r"\(the seed case: `(\w+)` at ([\d.]+) %, 1 % at ([\d.]+)x the speed; the UR5 "
-        r"example: `(\w+)` at ([\d.]+) %, (.+?) loaded only by the motion\)",
+        r"\(the seed case: (`\w+` at [\d.]+ %, 1 % at [\d.]+x) the speed; the UR5 example: "
+        r"(`\w+` at [\d.]+ %, 1 % at [\d.]+x) the speed, (.+?) loaded only by the motion, "
+        r"(.+?) left out\)",
         text,
     )
     assert match is not None
-    seed = seed_analysis.quasi_static
     ur5 = rrp_pin.analyze(DOCS / "examples" / "ur5.toml").quasi_static
-    for (joint, percent), qs in ((match.group(1, 2), seed), (match.group(4, 5), ur5)):
+    for verdict, qs in ((match[1], seed_analysis.quasi_static), (match[2], ur5)):
+        joint, percent, speedup = re.fullmatch(
+            r"`(\w+)` at ([\d.]+) %, 1 % at ([\d.]+)x", verdict
+        ).groups()
         worst = int(np.nanargmax(qs.share))
         assert joint == qs.joint_names[worst]
-        decimals = len(percent.partition(".")[2])
-        assert float(percent) == round(100 * qs.share[worst], decimals)
-    speedup = match[3]
-    assert float(speedup) == round(seed.speedup_1pct, len(speedup.partition(".")[2]))
-    assert re.findall(r"`(\w+)`", match[6]) == list(ur5.unloaded_but_moved)
+        assert float(percent) == round(100 * qs.share[worst], len(percent.partition(".")[2]))
+        assert float(speedup) == round(qs.speedup_1pct, len(speedup.partition(".")[2]))
+    moved_only = [n for n in ur5.unloaded_but_moved if n not in ur5.lightly_loaded]
+    assert re.findall(r"`(\w+)`", match[3]) == moved_only
+    assert re.findall(r"`(\w+)`", match[4]) == list(ur5.lightly_loaded)
 
 
 def test_the_quick_start_names_exactly_make_analyze_and_make_test():
