@@ -1,4 +1,10 @@
-"""What C++ libraries print on the terminal, caught at the file-descriptor level.
+"""What C++ libraries read and print: the URDF as urdfdom reads it, and their terminal lines.
+
+:func:`parse_urdf` reads a URDF with expat without namespaces, as urdfdom's TinyXML does
+(a ``<link xmlns="...">`` is a link to both), refuses a DOCTYPE (and so any entity) and
+processing instructions, and stops past :data:`MAX_ELEMENTS` elements or
+:data:`MAX_XML_DEPTH` levels; :func:`canonical_text` writes the tree back out: the one
+document Pinocchio is given, the one that was checked.
 
 urdfdom (inside Pinocchio) writes its parse errors straight to file descriptors 1 and 2,
 past Python's ``sys.stdout``: ``contextlib.redirect_stderr`` cannot stop them. While
@@ -13,9 +19,31 @@ import os
 import re
 import sys
 import tempfile
+import xml.etree.ElementTree as ET
+import xml.parsers.expat as expat
 from collections.abc import Iterator
 
-__all__ = ["Captured", "captured"]
+from rrp_pin.errors import ModelBuildError, ModelLimitError
+
+__all__ = [
+    "MAX_ELEMENTS",
+    "MAX_URDF_BYTES",
+    "MAX_XML_DEPTH",
+    "Captured",
+    "canonical_text",
+    "captured",
+    "parse_urdf",
+]
+
+MAX_URDF_BYTES = 16 * 2**20
+"""Largest URDF file read [bytes]: 80 times example-robot-data's largest (tiago_dual, 206 KiB)."""
+
+MAX_XML_DEPTH = 100
+"""Deepest nesting of XML elements (a URDF nests 6 deep; urdfdom's TinyXML recurses)."""
+
+MAX_ELEMENTS = 200_000
+"""Most XML elements: 52 times example-robot-data's most (tiago_dual, 3,851); a file of
+4 million empty elements would take 6 s to read, 200,000 take 0.3 s."""
 
 
 class Captured:
@@ -50,3 +78,76 @@ def captured() -> Iterator[Captured]:
                 os.close(fd)
             sink.seek(0)
             result.text = sink.read().decode("utf-8", errors="replace")
+
+
+class _RefusedError(Exception):
+    """Raised inside expat's callbacks; turned into a ModelBuildError by parse_urdf."""
+
+
+def parse_urdf(text: str, source: str) -> ET.Element:
+    """The URDF's root element, read without namespaces as urdfdom reads it.
+
+    Raises
+    ------
+    ModelBuildError
+        If the text is not XML (the message gives the line and column), has a DOCTYPE or a
+        processing instruction, nests elements deeper than :data:`MAX_XML_DEPTH`, or its
+        root is not ``<robot>``.
+    ModelLimitError
+        If it is longer than :data:`MAX_URDF_BYTES` or has more than :data:`MAX_ELEMENTS`
+        elements.
+    """
+    if len(text) > MAX_URDF_BYTES:
+        raise ModelLimitError(source, "the text", len(text) / 2**20, MAX_URDF_BYTES / 2**20, "MiB")
+    builder = ET.TreeBuilder()
+    parser = expat.ParserCreate()  # no namespace_separator: "a:link" stays "a:link"
+    depth = count = 0
+
+    def start(tag: str, attributes: dict[str, str]) -> None:
+        nonlocal depth, count
+        depth, count = depth + 1, count + 1
+        if count > MAX_ELEMENTS:
+            what = f"the number of XML elements, counted until line {parser.CurrentLineNumber},"
+            raise ModelLimitError(source, what, count, MAX_ELEMENTS)
+        if depth > MAX_XML_DEPTH:
+            raise _RefusedError(f"elements nested deeper than {MAX_XML_DEPTH} (<{tag}>)")
+        builder.start(tag, attributes)
+
+    def end(tag: str) -> None:
+        nonlocal depth
+        depth -= 1
+        builder.end(tag)
+
+    def doctype(name: str, *_: object) -> None:
+        raise _RefusedError(f"a DOCTYPE (<!DOCTYPE {name} ...>); a URDF has no DTD or entities")
+
+    def instruction(target: str, _data: str) -> None:
+        raise _RefusedError(f"a processing instruction (<?{target} ...?>); remove it")
+
+    parser.StartElementHandler = start
+    parser.EndElementHandler = end
+    parser.StartDoctypeDeclHandler = doctype
+    parser.ProcessingInstructionHandler = instruction
+    try:
+        parser.Parse(text, True)
+    except expat.ExpatError as error:
+        what = expat.errors.messages[error.code]
+        raise ModelBuildError(
+            source, f"not valid XML at line {error.lineno}, column {error.offset + 1} ({what})"
+        ) from None
+    except _RefusedError as refused:
+        line, column = parser.CurrentLineNumber, parser.CurrentColumnNumber + 1
+        raise ModelBuildError(source, f"line {line}, column {column} has {refused}") from None
+    root = builder.close()
+    if root.tag != "robot":
+        raise ModelBuildError(source, f"the root element is <{root.tag}>, not <robot>")
+    return root
+
+
+def canonical_text(root: ET.Element) -> str:
+    """The checked tree written out as XML: the document Pinocchio is given.
+
+    Written from the tree, it has no comments, no DOCTYPE, and attributes as expat read them
+    (whitespace normalised), so urdfdom reads the numbers :func:`check_urdf` checked.
+    """
+    return ET.tostring(root, encoding="unicode")

@@ -24,9 +24,10 @@ from rrp_pin.errors import InvalidValueError, ModelBuildError
 from rrp_pin.model import native_output, robot_start
 from rrp_pin.model._efforts import Efforts
 from rrp_pin.model.coordinates import JointCoordinates
-from rrp_pin.model.robot_source import mesh_dirs, resolve_example_robot
+from rrp_pin.model.native_output import canonical_text
+from rrp_pin.model.robot_source import mesh_dirs, read_urdf, resolve_example_robot
 from rrp_pin.model.robot_spec import RobotSpec
-from rrp_pin.model.urdf_check import canonical_text, chain_summary, check_urdf, read_urdf
+from rrp_pin.model.urdf_check import check_urdf
 from rrp_pin.model.visuals import visual_geometry
 
 if TYPE_CHECKING:
@@ -253,7 +254,7 @@ def load_robot(spec: RobotSpec) -> Robot:
     full = _build(canonical_text(root), str(path))  # the very tree that was checked
     coordinates = JointCoordinates.of(full, str(path))
     locked_names = _locked(spec.locked_joints, coordinates, robot_start.mimic_rules(root))
-    tip = spec.tip_frame or chain_summary(root).tip
+    tip = spec.tip_frame or robot_start.chain_summary(root).tip
     if not full.existFrame(tip):
         frames = sorted({f.name for f in full.frames if f.type == pin.FrameType.BODY})
         raise InvalidValueError("[robot] tip_frame", tip, "a link: " + ", ".join(frames))

@@ -8,20 +8,34 @@ without ``_robot`` (``ur5``), or the name example-robot-data's own Python loader
 posture the start defaults to. Files without a single link (xacro leftovers such as
 ``ur3.urdf``) are skipped. Meshes are found through ``package://example-robot-data/...``,
 so the folder holding ``example-robot-data`` is the package directory.
+
+A URDF file is read by :func:`read_urdf`: a regular file only (a FIFO or ``/dev/zero`` is
+refused, not waited on or read), at most
+:data:`~rrp_pin.model.native_output.MAX_URDF_BYTES`.
 """
 
 from __future__ import annotations
 
 import difflib
 import functools
+import os
+import stat
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
-from rrp_pin.errors import InvalidValueError, ModelBuildError
-from rrp_pin.model.urdf_check import chain_summary, parse_urdf
+from rrp_pin.errors import InvalidValueError, ModelBuildError, ModelLimitError
+from rrp_pin.model.native_output import MAX_URDF_BYTES, parse_urdf
+from rrp_pin.model.robot_start import chain_summary
 
-__all__ = ["ERD_KEY", "ExampleRobot", "known_robots", "mesh_dirs", "resolve_example_robot"]
+__all__ = [
+    "ERD_KEY",
+    "ExampleRobot",
+    "known_robots",
+    "mesh_dirs",
+    "read_urdf",
+    "resolve_example_robot",
+]
 
 ERD_KEY = "[robot] example_robot_data"
 """Config name used in messages about example-robot-data robots."""
@@ -154,6 +168,56 @@ def resolve_example_robot(name: str) -> tuple[ExampleRobot, list[Path]]:
             hint + "rrp-pin --list-robots lists them",
         )
     return robots[name], [_share()]
+
+
+def read_urdf(path: Path) -> str:
+    """The text of a URDF file, read only if it is a regular file within the size limit.
+
+    The file is looked at before it is opened, and opened without blocking, so that a FIFO
+    or a device (``/dev/zero``) is refused instead of hanging or filling the memory.
+
+    Raises
+    ------
+    ModelBuildError
+        If the file is missing, not a regular file, not UTF-8, or cannot be read.
+    ModelLimitError
+        If it is larger than :data:`MAX_URDF_BYTES`.
+    """
+    source = str(path)
+    try:
+        mode = os.stat(path).st_mode
+        if not stat.S_ISREG(mode):
+            raise ModelBuildError(source, f"not a regular file ({_kind(mode)}); give a URDF file")
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+        with os.fdopen(fd, "rb") as file:
+            info = os.fstat(file.fileno())
+            if not stat.S_ISREG(info.st_mode):  # replaced between the two looks
+                raise ModelBuildError(source, f"not a regular file ({_kind(info.st_mode)})")
+            size = info.st_size
+            if size <= MAX_URDF_BYTES:
+                data = file.read(MAX_URDF_BYTES + 1)
+                size = len(data)
+    except OSError as error:
+        raise ModelBuildError(source, str(error)) from None
+    if size > MAX_URDF_BYTES:
+        raise ModelLimitError(source, "the file", size / 2**20, MAX_URDF_BYTES / 2**20, "MiB")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise ModelBuildError(
+            source, f"not UTF-8 text (byte {error.start} is {data[error.start]:#04x})"
+        ) from None
+
+
+def _kind(mode: int) -> str:
+    kinds = [
+        (stat.S_ISDIR, "a directory"),
+        (stat.S_ISFIFO, "a FIFO"),
+        (stat.S_ISCHR, "a character device"),
+        (stat.S_ISBLK, "a block device"),
+        (stat.S_ISSOCK, "a socket"),
+    ]
+    return next((text for test, text in kinds if test(mode)), "not a file")
 
 
 def catalog_lines() -> list[str]:

@@ -1,4 +1,7 @@
-"""Where a robot starts: ``q_start`` read as joint coordinates, or a default posture.
+"""Where a robot starts: its tip frame, ``q_start`` read as joint coordinates, or defaults.
+
+:func:`chain_summary` suggests the tip frame when the case names none: the end of the
+URDF's longest chain of driven joints.
 
 ``q_start`` gives one angle [rad] or length [m] per driven joint. A list with one value
 per joint of the URDF in model order, mimic joints included, is accepted too, when each
@@ -24,10 +27,19 @@ from rrp_pin.model.coordinates import JointCoordinates
 if TYPE_CHECKING:
     import pinocchio
 
-__all__ = ["Posture", "as_numbers", "mimic_rules", "start_coordinates"]
+__all__ = [
+    "ChainSummary",
+    "Posture",
+    "as_numbers",
+    "chain_summary",
+    "mimic_rules",
+    "start_coordinates",
+]
 
 Array = NDArray[np.float64]
 _KEY = "[robot] q_start"
+_DRIVEN = ("revolute", "continuous", "prismatic")
+_TIP_NAMES = ("tool0", "tcp", "tool", "end_effector", "ee", "hand", "flange", "tip")
 
 
 @dataclass(frozen=True)
@@ -154,3 +166,61 @@ def _within_turns(q: Array, coordinates: JointCoordinates, lower: Array, upper: 
             if lower[k] <= moved <= upper[k]:
                 out[k] = moved
     return out
+
+
+@dataclass(frozen=True)
+class ChainSummary:
+    """What a URDF's tree looks like from its root.
+
+    Attributes
+    ----------
+    links
+        Number of links.
+    driven
+        Names of the driven joints (revolute, continuous, prismatic; mimic ones left out).
+    mimic
+        Names of the mimic joints.
+    tip
+        A suggested tip frame: a link at the end of the longest chain of driven joints
+        (a conventional tool name first, then alphabetically).
+    """
+
+    links: int
+    driven: tuple[str, ...]
+    mimic: tuple[str, ...]
+    tip: str
+
+
+def chain_summary(root: ET.Element) -> ChainSummary:
+    """Summarise the tree of a URDF's root element (from :func:`.native_output.parse_urdf`)."""
+    children: dict[str, list[tuple[str, bool]]] = {}
+    parents, driven, mimic = set(), [], []
+    for joint in root.findall("joint"):
+        parent, child = joint.find("parent"), joint.find("child")
+        if parent is None or child is None:
+            continue
+        moves = joint.get("type") in _DRIVEN and joint.find("mimic") is None
+        if joint.get("type") in _DRIVEN:
+            (driven if moves else mimic).append(joint.get("name", "?"))
+        children.setdefault(parent.get("link", ""), []).append((child.get("link", ""), moves))
+        parents.add(child.get("link", ""))
+    links = [link.get("name", "") for link in root.findall("link")]
+    roots = [name for name in links if name not in parents] or links[:1]
+    depth: dict[str, int] = {}
+    stack = [(name, 0) for name in roots]
+    while stack:
+        name, d = stack.pop()
+        if name in depth:  # a loop, in a tree check_urdf has not seen
+            continue
+        depth[name] = d
+        stack += [(child, d + moves) for child, moves in children.get(name, [])]
+    deepest = max(depth.values(), default=0)
+    ends = sorted(n for n, d in depth.items() if d == deepest and not children.get(n))
+    ends = ends or sorted(n for n, d in depth.items() if d == deepest)
+
+    def preference(name: str) -> tuple[int, str]:
+        lowered = name.lower()
+        ranks = [i for i, word in enumerate(_TIP_NAMES) if word in lowered]
+        return (min(ranks, default=len(_TIP_NAMES)), name)
+
+    return ChainSummary(len(links), tuple(driven), tuple(mimic), min(ends, key=preference))

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from rrp_pin.model import native_output
-from rrp_pin.model.urdf_check import canonical_text, parse_urdf
+from rrp_pin.model.native_output import canonical_text, parse_urdf
 
 if TYPE_CHECKING:
     import pinocchio

@@ -8,7 +8,8 @@ from independent import ONE_LINK
 import rrp_pin
 from rrp_pin.errors import ModelLimitError
 from rrp_pin.model.robot import RobotSpec, load_robot
-from rrp_pin.model.urdf_check import chain_summary, check_urdf, parse_urdf
+from rrp_pin.model.robot_start import chain_summary
+from rrp_pin.model.urdf_check import check_urdf, parse_urdf
 
 GOOD = ONE_LINK.format(effort=10)
 

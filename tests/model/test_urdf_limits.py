@@ -12,9 +12,10 @@ from independent import ONE_LINK
 
 import rrp_pin
 from rrp_pin.errors import ModelLimitError
-from rrp_pin.model import urdf_check
+from rrp_pin.model import native_output, urdf_check
 from rrp_pin.model.robot import RobotSpec, load_robot
-from rrp_pin.model.urdf_check import check_urdf, read_urdf
+from rrp_pin.model.robot_source import read_urdf
+from rrp_pin.model.urdf_check import check_urdf
 
 GOOD = ONE_LINK.format(effort=10)
 
@@ -115,7 +116,7 @@ def test_a_tree_with_two_parents_or_a_loop_is_refused(joints, message):
 
 
 def test_elements_nested_too_deep_are_refused():
-    deep = "<a>" * (urdf_check.MAX_XML_DEPTH) + "</a>" * (urdf_check.MAX_XML_DEPTH)
+    deep = "<a>" * (native_output.MAX_XML_DEPTH) + "</a>" * (native_output.MAX_XML_DEPTH)
     with pytest.raises(
         rrp_pin.ModelBuildError, match=r"has elements nested deeper than 100 \(<a>\)$"
     ):
@@ -149,7 +150,7 @@ def test_a_directory_is_refused(tmp_path):
 def test_a_file_past_the_size_limit_is_refused_unread(tmp_path):
     urdf = tmp_path / "big.urdf"
     with urdf.open("wb") as file:  # sparse: nothing is written, nothing would be read
-        file.truncate(urdf_check.MAX_URDF_BYTES + 1)
+        file.truncate(native_output.MAX_URDF_BYTES + 1)
     with pytest.raises(
         ModelLimitError, match=r"big.urdf: the file is 16 MiB, beyond the 16 MiB rrp-pin accepts$"
     ):
@@ -162,7 +163,7 @@ def test_a_file_past_the_size_limit_is_refused_unread(tmp_path):
 
 
 def test_a_flood_of_elements_is_refused_when_the_limit_is_passed():
-    flood = "<a/>\n" * (urdf_check.MAX_ELEMENTS + 10)
+    flood = "<a/>\n" * (native_output.MAX_ELEMENTS + 10)
     start = time.perf_counter()
     with pytest.raises(
         ModelLimitError,
