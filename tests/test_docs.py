@@ -530,3 +530,24 @@ def test_the_theorys_holding_example_is_the_seed_runs(seed_analysis):
     assert found is not None
     assert seed_analysis.t_s[0] == 0.0  # at home: link 3 out horizontally
     assert float(found[1]) == round(1e3 * seed_analysis.gravity[0, 1], 1)
+
+
+def _python_blocks() -> list[tuple[str, int, str]]:
+    out = []
+    for page in PAGES:
+        blocks = re.findall(r"```python\n(.*?)```", page.read_text(encoding="utf-8"), re.DOTALL)
+        out += [(page.name, i, code) for i, code in enumerate(blocks)]
+    return out
+
+
+@pytest.mark.parametrize(("page", "index", "code"), _python_blocks(), ids=lambda v: str(v)[:12])
+def test_every_python_example_of_the_docs_runs_as_pasted(page, index, code, tmp_path, monkeypatch):
+    import matplotlib.pyplot as plt
+
+    monkeypatch.chdir(tmp_path)  # the examples write into the working folder
+    try:
+        exec(
+            compile(code, f"{page} python block {index}", "exec"), {}
+        )  # as pasted: no imports given
+    finally:
+        plt.close("all")
