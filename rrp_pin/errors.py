@@ -225,22 +225,15 @@ class ModelBuildError(RRPError):
 
 
 class ModelLimitError(ModelBuildError):
-    """A robot description is past one of rrp-pin's limits: a number, the file, the tree.
+    """A robot description past one of rrp-pin's limits (a number, the file, the tree).
 
     Parameters
     ----------
-    source
-        The description file.
-    what
-        What is too large, e.g. ``"link arm: mass value='1e308'"`` or ``"the chain to link l9"``.
-    value
-        Its value, in ``unit``.
-    limit
-        The largest value accepted, in ``unit``.
-    unit
-        The unit of both (``""`` for a count).
+    source, what, value, limit, unit
+        The file; what is too large (``"link arm: mass value='1e308'"``); its value and the
+        largest accepted, in ``unit`` (``""`` for a count).
     signed
-        Whether the limit bounds a magnitude (the message then says ``±``).
+        Whether ``limit`` bounds a magnitude (the message then says ``±``).
     """
 
     def __init__(
@@ -253,15 +246,10 @@ class ModelLimitError(ModelBuildError):
         *,
         signed: bool = False,
     ) -> None:
-        self.what = what
-        self.value = value
-        self.limit = limit
-        self.unit = unit
-        unit_text = f" {unit}" if unit else ""
-        bound = f"{'±' if signed else ''}{limit:g}{unit_text}"
-        super().__init__(
-            source, f"{what} is {value:g}{unit_text}, beyond the {bound} rrp-pin accepts"
-        )
+        self.what, self.value, self.limit, self.unit = what, value, limit, unit
+        u = f" {unit}" if unit else ""
+        bound = f"{'±' if signed else ''}{limit:g}{u}"
+        super().__init__(source, f"{what} is {value:g}{u}, beyond the {bound} rrp-pin accepts")
 
 
 class ResultCheckError(RRPError):
