@@ -551,3 +551,16 @@ def test_every_python_example_of_the_docs_runs_as_pasted(page, index, code, tmp_
         )  # as pasted: no imports given
     finally:
         plt.close("all")
+
+
+def test_the_usage_pages_options_are_the_command_lines(capsys):
+    from rrp_pin.cli import main
+
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    options = set(re.findall(r"(?<![\w-])(--[a-z][\w-]*)", capsys.readouterr().out)) - {"--help"}
+    rows = _table_rows(DOCS / "usage.md", "option")
+    documented = [row[0].strip("`").split()[0] for row in rows]
+    assert sorted(documented) == sorted(options)
+    synopsis = _section((DOCS / "usage.md").read_text(encoding="utf-8"), "The command")
+    assert set(re.findall(r"\[(--[\w-]+)", synopsis)) | {"--list-robots"} == set(documented)
