@@ -128,6 +128,8 @@ def parse_urdf(text: str, source: str) -> ET.Element:
     parser.EndElementHandler = end
     parser.StartDoctypeDeclHandler = doctype
     parser.ProcessingInstructionHandler = instruction
+    parser.CharacterDataHandler = builder.data
+    parser.buffer_text = True
     try:
         parser.Parse(text, True)
     except expat.ExpatError as error:
@@ -148,6 +150,7 @@ def canonical_text(root: ET.Element) -> str:
     """The checked tree written out as XML: the document Pinocchio is given.
 
     Written from the tree, it has no comments, no DOCTYPE, and attributes as expat read them
-    (whitespace normalised), so urdfdom reads the numbers :func:`check_urdf` checked.
+    (whitespace normalised), so urdfdom reads the numbers
+    :func:`~rrp_pin.model.urdf_check.check_urdf` checked.
     """
     return ET.tostring(root, encoding="unicode")
