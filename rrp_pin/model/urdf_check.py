@@ -27,6 +27,7 @@ __all__ = [
     "MAX_CHAIN_DEPTH",
     "MAX_DRIVEN_JOINTS",
     "MAX_INERTIA_KGM2",
+    "MAX_JOINT_LIMIT",
     "MAX_LENGTH_M",
     "MAX_LINKS",
     "MAX_MASS_KG",
@@ -49,10 +50,13 @@ MAX_CHAIN_DEPTH = 500
 recursive reading parses 3,000 and crashes the process at 4,000 (8 MiB stack)."""
 
 MAX_LENGTH_M = 1e3
-"""Largest length [m]: origins, box, cylinder and sphere sizes, prismatic limits and offsets."""
+"""Largest length [m]: origins, box, cylinder and sphere sizes, prismatic mimic offsets."""
 
 MAX_ANGLE_RAD = 1e4
-"""Largest angle [rad]: ``rpy``, revolute limits and mimic offsets."""
+"""Largest angle [rad]: ``rpy`` and revolute mimic offsets."""
+
+MAX_JOINT_LIMIT = 1e16
+"""Largest position limit [rad or m]: the ±1e16 SDF converters write for none is accepted."""
 
 MAX_MASS_KG = 1e6
 """Largest link mass [kg]."""
@@ -181,7 +185,7 @@ def _check_link(link: ET.Element, source: str) -> None:
 def _check_joint(joint: ET.Element, source: str) -> None:
     name, kind = joint.get("name", "?"), joint.get("type", "?")
     what = f"joint {name}"
-    position = _LENGTH if kind == "prismatic" else _ANGLE
+    position, unit = (_LENGTH, "m") if kind == "prismatic" else (_ANGLE, "rad")
     _check_shapes(joint, _JOINT_NUMBERS, what, source)
     for axis in joint.findall("axis"):
         xyz = _numbers(axis, "xyz", f"{what}: axis", source, _SCALE, 3)
@@ -195,7 +199,7 @@ def _check_joint(joint: ET.Element, source: str) -> None:
         return
     bounds = {"effort": _OTHER, "velocity": _OTHER}
     if kind in ("revolute", "prismatic"):  # urdfdom ignores the others' positions
-        bounds |= {"lower": position, "upper": position}
+        bounds |= {"lower": (MAX_JOINT_LIMIT, unit), "upper": (MAX_JOINT_LIMIT, unit)}
     values = {
         key: _numbers(limit, key, f"{what}: limit", source, bounds.get(key, (math.inf, "")))
         for key in ("lower", "upper", "effort", "velocity")

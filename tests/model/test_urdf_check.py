@@ -95,7 +95,11 @@ def test_the_suggested_tip_is_at_the_end_of_the_longest_chain():
             r"is -1e\+308, beyond the ±1000 rrp-pin accepts$",
         ),
         ('effort="10"', 'effort="1e78"', r"joint j: limit effort='1e78' is 1e\+78, beyond"),
-        ('upper="3"', 'upper="1e308"', r"joint j: limit upper='1e308' is 1e\+308 rad, beyond"),
+        (
+            'upper="3"',
+            'upper="1e308"',
+            r"joint j: limit upper='1e308' is 1e\+308 rad, beyond the ±1e\+16 rad",
+        ),
     ],
 )
 def test_huge_numbers_are_refused_before_numpy_sees_them(old, new, message):
@@ -210,3 +214,8 @@ def test_a_loop_does_not_hang_the_summary():
         '<joint name="back" type="fixed"><parent link="tip"/><child link="arm"/></joint></robot>',
     )
     assert chain_summary(parse_urdf(loop, "loop")).links == 3
+
+
+def test_the_no_limit_of_sdf_converters_is_a_valid_revolute_limit():
+    unlimited = GOOD.replace('lower="-3" upper="3"', 'lower="-1e+16" upper="1e+16"')
+    check_urdf(unlimited, "arm.urdf")  # as example-robot-data's iris writes them
