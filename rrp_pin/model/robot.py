@@ -243,7 +243,8 @@ def load_robot(spec: RobotSpec) -> Robot:
         DOCTYPE, has a bad number (negative mass, NaN origin, ...), or a joint rrp-pin does
         not handle (floating, planar); the message names the element and, for urdfdom's own
         errors, its detail. A :class:`~rrp_pin.errors.ModelLimitError` for a file, tree or
-        number past a limit of :mod:`rrp_pin.model.urdf_check`.
+        number past a limit (:mod:`rrp_pin.model.native_output`,
+        :mod:`rrp_pin.model.urdf_check`).
     InvalidValueError
         For an unknown robot, tip frame or locked joint, or a ``q_start`` of the wrong size.
     """
