@@ -190,8 +190,7 @@ BAD_INPUTS = {
     "missing file": (MISSING, "case.toml: config file not found; give the path of a TOML file"),
     "a folder": (
         FOLDER,
-        "case.toml: cannot read it ([Errno 21] Is a directory: 'case.toml'); give a readable "
-        "UTF-8 TOML file",
+        "case.toml: a folder, not a regular file; give the path of a TOML config file",
     ),
     "not UTF-8": (
         b"\xff[arm]\n",
@@ -281,13 +280,15 @@ BAD_INPUTS = {
     ),
     "out of reach": (
         "[path]\nend = [0.3, 0, 0.125]\n",
-        "point (125, 0, 125) mm at t = 7.303e-06 s is out of reach: it needs s3 = 125 mm there, "
+        "point (125, 0, 125) mm at t = 7.303e-06 s is out of reach: it needs s3 just above 125 mm "
+        "there, "
         "and up to 300 mm at t = 11.36 s, but the stroke is [0, 125] mm; move the point or "
         "change a2/s3_max",
     ),
     "inside a2 between the ends": (
         "[arm]\na2 = 0.05\n[path]\nstart = [0.06, 0.03, 0.125]\nend = [-0.06, 0.03, 0.125]\n",
-        "point (40, 30, 125) mm at t = 1.463 s is out of reach: it needs s3 = 50 mm there, and "
+        "point (40, 30, 125) mm at t = 1.463 s is out of reach: it needs s3 just below 50 mm "
+        "there, and "
         "down to 30 mm at t = 3.963 s, but the stroke is [50, 125] mm; move the point or change "
         "a2/s3_max",
     ),
@@ -305,7 +306,8 @@ BAD_INPUTS = {
         "[path]\nvia = [[0.1, -0.02, 0.1], [0.3, 0, 0.125]]\nend = [0.06, 0.06, 0.1]\n",
         # By hand: |a + tau d| = 125 mm from R2 at tau = 0.1085 of segment 2, 4.552 s in.
         "point (121.698, -17.8302, 102.712) mm on segment 2 at t = 4.552 s is out of reach: it "
-        "needs s3 = 125 mm there, and up to 300 mm at t = 16.05 s, but the stroke is [0, 125] "
+        "needs s3 just above 125 mm there, and up to 300 mm at t = 16.05 s, but the stroke is "
+        "[0, 125] "
         "mm; move the point or change a2/s3_max",
     ),
     "a via point equal to its neighbour": (
