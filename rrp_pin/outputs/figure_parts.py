@@ -19,7 +19,14 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["MAX_PLOTTED", "Figures", "mark_switch_times", "new_figure", "plotted"]
+__all__ = [
+    "MAX_PLOTTED",
+    "MAX_SEGMENT_LABELS",
+    "Figures",
+    "mark_switch_times",
+    "new_figure",
+    "plotted",
+]
 
 MAX_PLOTTED = 4000
 """A long run's figures draw at most about this many samples (the table has them all)."""
@@ -90,24 +97,32 @@ class Figures:
         return self._made[rows]
 
 
+MAX_SEGMENT_LABELS = 20
+"""A task of more segments than this leaves them unlabelled: the labels would overlap."""
+
+
 def mark_switch_times(axes: list[Axes], analysis: Analysis) -> None:
-    """Dashed lines at each segment's t1 and t2; for a task, solid lines at its boundaries."""
+    """Dashed lines at each segment's t1 and t2; for a task, solid lines at its boundaries.
+
+    Each kind of mark is one collection per axes (``gid`` ``"switch"``, ``"boundary"``,
+    ``"rest"``): a task of hundreds of segments draws as fast as one segment.
+    """
     task = analysis.task
     single = len(task.segments) == 1
+    switches, boundaries = [], []
+    for segment in task.segments:
+        start, t1, t2, end = segment.switch_times_s
+        switches += [t1] if segment.profile.is_triangular else [t1, t2]
+        boundaries += [start, end] if task.dwell_s > 0 else [start]
+    rests = [(segment.end_s, task.dwell_s) for segment in task.segments[:-1]]
     for ax in axes:
-        for segment in task.segments:
-            start, t1, t2, end = segment.switch_times_s
-            marks = [t1] if segment.profile.is_triangular else [t1, t2]
-            for t in marks:
-                line = ax.axvline(t, color="0.45", linestyle="--", linewidth=0.9)
-                line.set_gid(f"switch/{segment.number}")
-            if not single:
-                for t in (start, end) if task.dwell_s > 0 else (start,):
-                    line = ax.axvline(t, color="0.2", linewidth=1.0)
-                    line.set_gid(f"boundary/{segment.number}")
+        _vertical_lines(ax, switches, gid="switch", color="0.45", linestyle="--", linewidth=0.9)
+        if not single:
+            _vertical_lines(ax, boundaries, gid="boundary", color="0.2", linewidth=1.0)
         if not single and task.dwell_s > 0:
-            for segment in task.segments[:-1]:
-                ax.axvspan(segment.end_s, segment.end_s + task.dwell_s, color="0.93", zorder=0)
+            ax.broken_barh(
+                rests, (0.0, 1.0), transform=ax.get_xaxis_transform(), color="0.93", zorder=0
+            ).set_gid("rest")
         ax.grid(True, color="0.9")
     top = axes[0]
     if single:
@@ -127,7 +142,7 @@ def mark_switch_times(axes: list[Axes], analysis: Analysis) -> None:
                 fontsize=8,
                 color="0.3",
             )
-    else:
+    elif len(task.segments) <= MAX_SEGMENT_LABELS:
         for segment in task.segments:
             top.annotate(
                 f"segment {segment.number}",
@@ -141,6 +156,17 @@ def mark_switch_times(axes: list[Axes], analysis: Analysis) -> None:
             )
     axes[-1].set_xlabel("time t (s)")
     axes[-1].set_xlim(0.0, task.duration_s)
+
+
+def _vertical_lines(ax: Axes, times_s: list[float], *, gid: str, **style: object) -> None:
+    """Lines across the whole height of ``ax`` at ``times_s``, as one collection."""
+    from matplotlib.collections import LineCollection
+
+    lines = LineCollection(
+        [[(t, 0.0), (t, 1.0)] for t in times_s], transform=ax.get_xaxis_transform(), **style
+    )
+    lines.set_gid(gid)
+    ax.add_collection(lines, autolim=False)
 
 
 def plotted(analysis: Analysis, limit: int = MAX_PLOTTED) -> NDArray[np.int64]:

@@ -118,11 +118,7 @@ def test_profile_series_are_the_table_and_the_limits(seed_analysis, tmp_path):
 
 
 def _switch_lines(ax) -> list[float]:
-    return sorted(
-        float(line.get_xdata()[0])
-        for line in ax.get_lines()
-        if (line.get_gid() or "").startswith("switch/")
-    )
+    return _marks(ax, "switch")
 
 
 def test_switch_times_are_marked_on_every_axis(seed_analysis, sideways_triangle):
@@ -175,11 +171,15 @@ def test_an_effort_that_is_zero_but_for_rounding_is_drawn_flat_at_zero(seed_arm)
 
 
 def _marks(ax, kind: str) -> list[float]:
-    return sorted(
-        float(line.get_xdata()[0])
-        for line in ax.get_lines()
-        if (line.get_gid() or "").startswith(kind + "/")
-    )
+    """The times of one kind of vertical mark: lines that span the axes' whole height."""
+    (marks,) = [c for c in ax.collections if c.get_gid() == kind]
+    assert marks.get_transform() == ax.get_xaxis_transform()
+    times = []
+    for segment in marks.get_segments():
+        (x0, y0), (x1, y1) = segment
+        assert (x0, y0, y1) == (x1, 0.0, 1.0)
+        times.append(float(x0))
+    return sorted(times)
 
 
 def test_a_task_marks_its_segments_rests_and_switch_times(task_analysis, tmp_path):
@@ -194,7 +194,10 @@ def test_a_task_marks_its_segments_rests_and_switch_times(task_analysis, tmp_pat
             np.testing.assert_allclose(
                 _marks(ax, "boundary"), np.sort([*starts, *ends]), atol=1e-12
             )
-            rests = sorted((p.get_x(), p.get_width()) for p in ax.patches)
+            (rest,) = [c for c in ax.collections if c.get_gid() == "rest"]
+            rests = sorted(
+                (p.vertices[:, 0].min(), np.ptp(p.vertices[:, 0])) for p in rest.get_paths()
+            )
             np.testing.assert_allclose(rests, [(e, case.dwell_s) for e in ends[:-1]], atol=1e-12)
             assert ax.get_xlim() == pytest.approx((0.0, total), abs=1e-12)
         labels = [t.get_text() for t in figure.axes[0].texts]
