@@ -8,20 +8,27 @@ every slab are the vertices. A face is the vertices on one plane, in order aroun
 three limited joints the polytope is the box of efforts mapped through ``J^-T``: its eight
 corners for every pose in one solve.
 Where fewer than three independent planes bound the set (a singular pose, joints without
-limits) it is unbounded and has no vertices.
+limits) it is unbounded and has no vertices. Past :data:`MAX_TRIPLES` triples (more than
+twelve limited joints: a hundred joints would be 1.3 million triples a pose) each pose goes
+through SciPy's halfspace intersection (Qhull) instead, from the deepest point inside
+(a linear program), at a cost that grows with the vertices, not the triples.
 """
 
 from __future__ import annotations
 
 import itertools
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["ForcePolytope", "force_polytopes"]
+__all__ = ["MAX_TRIPLES", "ForcePolytope", "force_polytopes"]
 
 Array = NDArray[np.float64]
+
+MAX_TRIPLES = 2024
+"""Plane triples solved at once per pose (24 planes, 12 limited joints); more use Qhull."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -100,6 +107,7 @@ def force_polytopes(
     *,
     tol: float = 1e-9,
     rank_tol: float = 1e-12,
+    max_triples: int = MAX_TRIPLES,
 ) -> list[ForcePolytope]:
     """The force polytope at every pose.
 
@@ -116,6 +124,8 @@ def force_polytopes(
         as inside every slab.
     rank_tol
         Plane triples whose normals' determinant is below this are parallel (skipped).
+    max_triples
+        Past this many plane triples a pose, the vertices come from Qhull.
 
     Returns
     -------
@@ -130,33 +140,75 @@ def force_polytopes(
         return _boxes(jac, np.asarray(bias, float)[:, limited], limits[limited], rank_tol)
     normals, offsets = _planes(np.asarray(jacobians, float), np.asarray(bias, float), limits)
     planes = normals.shape[1]
-    triples = np.array(list(itertools.combinations(range(planes), 3)), dtype=np.int64)
-    if len(triples) == 0:
+    slack = tol * (np.max(np.abs(offsets), axis=1, keepdims=True) + 1.0)
+    if planes < 3:
         return [ForcePolytope(np.zeros((0, 3)), ()) for _ in range(len(normals))]
+    if math.comb(planes, 3) > max_triples:
+        found = [
+            _qhull_vertices(n, o, c, rank_tol)
+            for n, o, c in zip(normals, offsets, slack, strict=True)
+        ]
+    else:
+        found = _triple_vertices(normals, offsets, slack, rank_tol)
+    return [_polytope(points, normals[k], offsets[k], slack[k]) for k, points in enumerate(found)]
+
+
+def _triple_vertices(normals: Array, offsets: Array, slack: Array, rank_tol: float) -> list[Array]:
+    """Every pose's vertices, from all plane triples at once (:data:`MAX_TRIPLES` at most)."""
+    triples = np.array(list(itertools.combinations(range(normals.shape[1]), 3)), dtype=np.int64)
     a = normals[:, triples]  # (N, T, 3, 3)
     b = np.take_along_axis(offsets[:, None, :], triples[None], axis=2)  # (N, T, 3)
     det = np.linalg.det(a)
     good = np.abs(det) > rank_tol * np.max(np.abs(a), axis=(2, 3)) ** 3
     safe = np.where(good[..., None, None], a, np.eye(3))
     points = np.linalg.solve(safe, b[..., None])[..., 0]  # (N, T, 3)
-    slack = tol * (np.max(np.abs(offsets), axis=1, keepdims=True) + 1.0)
     values = np.einsum("npk,ntk->ntp", normals, points)  # (N, T, P)
     inside = good & np.all(values <= offsets[:, None, :] + slack[:, :, None], axis=2)
-    out = []
-    for k in range(len(normals)):
-        found = points[k][inside[k]]
-        if len(found) < 4:
-            out.append(ForcePolytope(np.zeros((0, 3)), ()))
-            continue
-        scale = max(float(np.max(np.abs(found))), 1.0)
-        _, first = np.unique(np.round(found / (scale * 1e-7)), axis=0, return_index=True)
-        vertices = found[np.sort(first)]
-        on = np.abs(vertices @ normals[k].T - offsets[k]) <= slack[k]  # (V, P)
-        faces = []
-        for p in range(planes):
-            members = np.flatnonzero(on[:, p])
-            if len(members) >= 3:
-                order = _ordered(vertices[members], normals[k, p])
-                faces.append(tuple(int(members[i]) for i in order))
-        out.append(ForcePolytope(vertices, tuple(faces)))
-    return out
+    return [points[k][inside[k]] for k in range(len(normals))]
+
+
+def _qhull_vertices(normals: Array, offsets: Array, slack: Array, rank_tol: float) -> Array:
+    """One pose's vertices by halfspace intersection, from its deepest interior point.
+
+    Empty when the set is empty or thinner than the slack, or unbounded (the program's
+    deepest point runs off, or the planes' normals span less than 3-D).
+    """
+    from scipy.optimize import linprog
+    from scipy.spatial import HalfspaceIntersection, QhullError
+
+    empty = np.zeros((0, 3))
+    if np.linalg.matrix_rank(normals, tol=rank_tol * max(float(np.abs(normals).max()), 1e-300)) < 3:
+        return empty
+    lengths = np.linalg.norm(normals, axis=1)
+    scale = max(float(np.abs(offsets).max()), 1.0)
+    program = linprog(  # max r: normal . x + r |normal| <= offset, x free, 0 <= r <= scale
+        c=[0.0, 0.0, 0.0, -1.0],
+        A_ub=np.column_stack([normals, lengths]),
+        b_ub=offsets,
+        bounds=[(None, None)] * 3 + [(0.0, scale)],
+        method="highs",
+    )
+    if program.status != 0 or program.x[3] <= float(slack[0]) / max(float(lengths.max()), 1e-300):
+        return empty
+    try:
+        cut = HalfspaceIntersection(np.column_stack([normals, -offsets]), program.x[:3])
+    except QhullError:
+        return empty
+    return cut.intersections
+
+
+def _polytope(found: Array, normals: Array, offsets: Array, slack: Array) -> ForcePolytope:
+    """The polytope of one pose's vertices (repeats merged), its faces found plane by plane."""
+    if len(found) < 4:
+        return ForcePolytope(np.zeros((0, 3)), ())
+    scale = max(float(np.max(np.abs(found))), 1.0)
+    _, first = np.unique(np.round(found / (scale * 1e-7)), axis=0, return_index=True)
+    vertices = found[np.sort(first)]
+    on = np.abs(vertices @ normals.T - offsets) <= slack  # (V, P)
+    faces = []
+    for p in range(normals.shape[0]):
+        members = np.flatnonzero(on[:, p])
+        if len(members) >= 3:
+            order = _ordered(vertices[members], normals[p])
+            faces.append(tuple(int(members[i]) for i in order))
+    return ForcePolytope(vertices, tuple(faces))

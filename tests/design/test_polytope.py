@@ -147,3 +147,37 @@ def test_the_analysis_polytopes_hold_a_tip_moment_like_gravity_against_pycapacit
         _same_vertices(polytope.vertices, _oracle(jacobians[k], bias[k], RRP_LIMITS), 1e-6)
         plain = _oracle(jacobians[k], seed_arm.gravity_torques(q[k]), RRP_LIMITS)
         assert np.max(np.abs(np.sort(polytope.vertices, 0) - np.sort(plain, 0))) > 1.0  # N
+
+
+@pytest.mark.parametrize("joints", [4, 6, 7])
+def test_qhull_gives_the_plane_triples_polytope(joints):
+    """Past MAX_TRIPLES the vertices come from Qhull: the same polytope, face for face."""
+    rng = np.random.default_rng(joints)
+    jacobians = rng.normal(size=(12, 3, joints)) * 0.4
+    limits = rng.uniform(5.0, 50.0, joints)
+    bias = rng.uniform(-0.6, 0.6, (12, joints)) * limits
+    # Empty: a bias off the efforts J^T F any force makes, by more than every limit.
+    away = np.linalg.svd(jacobians[0])[2][-1]  # J away = 0: orthogonal to every J^T F
+    bias[0] = away * 10 * np.sqrt(joints) * limits.max()
+    jacobians[1, 2] = 0.0  # the tip cannot push along z here: unbounded
+    by_triples = force_polytopes(jacobians, bias, limits)
+    by_qhull = force_polytopes(jacobians, bias, limits, max_triples=0)
+    for unbounded in (*by_triples[:2], *by_qhull[:2]):
+        assert not unbounded.bounded
+    for ours, theirs in zip(by_qhull[2:], by_triples[2:], strict=True):
+        assert theirs.bounded
+        _same_vertices(ours.vertices, theirs.vertices, 1e-9)
+        assert sorted(map(len, ours.faces)) == sorted(map(len, theirs.faces))
+
+
+def test_a_hundred_joints_take_qhull_in_bounded_memory():
+    """C(200, 3) = 1.3 million plane triples a pose: Qhull, not the batch of triples."""
+    rng = np.random.default_rng(100)
+    jacobians = rng.normal(size=(3, 3, 100)) * 0.1
+    limits = np.full(100, 20.0)
+    polytopes = force_polytopes(jacobians, np.zeros((3, 100)), limits)
+    for k, polytope in enumerate(polytopes):
+        assert polytope.bounded
+        held = np.abs(polytope.vertices @ jacobians[k]) <= limits * (1 + 1e-9)
+        assert held.all()
+        assert np.isclose(np.abs(polytope.vertices @ jacobians[k]) / limits, 1.0).any(axis=1).all()
