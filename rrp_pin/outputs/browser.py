@@ -1,7 +1,8 @@
 """Stills of a meshcat snapshot, rendered by headless Chromium with software WebGL.
 
 Chromium is looked up as ``$RRP_PIN_CHROMIUM``, then ``chromium-headless-shell``,
-``chromium``, ``chromium-browser``, ``google-chrome`` on ``PATH``. The headless shell
+``chromium``, ``chromium-browser``, ``google-chrome`` on ``PATH``
+(:func:`~rrp_pin.outputs.chromium.find_chromium`). The headless shell
 (Debian's ``chromium-headless-shell``) draws the same pixels and starts on a sixth of
 the full browser's CPU time (0.25 s against 1.6 s here), which on two cores is time
 the figures get. It runs with no network (every host name fails to resolve),
@@ -9,20 +10,19 @@ no GPU (SwiftShader WebGL) and a fresh profile, so a still depends on the file a
 is driven over its DevTools pipe (:mod:`rrp_pin.outputs.devtools`): :func:`launch_browser`
 starts it early, so that it is up by the time the scene is written; a still is taken once
 the page says its animation is paused at the wanted time and two frames are drawn. The
-pages and the profile live in the browser's work folder, which nothing outlives (see
-:mod:`rrp_pin.outputs.devtools`).
+pages and the profile live in the browser's work folder, which nothing outlives
+(:mod:`rrp_pin.outputs.chromium`).
 """
 
 from __future__ import annotations
 
 import base64
-import os
-import shutil
 import threading
 import uuid
 from pathlib import Path
 
 from rrp_pin.errors import RenderError
+from rrp_pin.outputs.chromium import CHROMIUM_ENV, find_chromium, require_chromium
 from rrp_pin.outputs.devtools import Devtools
 from rrp_pin.outputs.viewer_tab import Browser, commands_of, open_tab, synchronous_page
 
@@ -36,20 +36,6 @@ __all__ = [
     "start_still",
 ]
 
-CHROMIUM_ENV = "RRP_PIN_CHROMIUM"
-"""Environment variable that names the Chromium executable to use."""
-
-_CANDIDATES = (
-    "chromium-headless-shell",
-    "chromium",
-    "chromium-browser",
-    "google-chrome",
-    "google-chrome-stable",
-)
-_NOT_FOUND = (
-    "no Chromium found; install Debian's chromium-headless-shell (or chromium) "
-    f"or set {CHROMIUM_ENV}"
-)
 _FLAGS = (
     "--headless",
     "--no-sandbox",
@@ -83,39 +69,6 @@ _STILL_JS = """
 _TWO_FRAMES = "new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))"
 
 
-def find_chromium() -> Path | None:
-    """The Chromium executable to use, or ``None`` if there is none.
-
-    ``$RRP_PIN_CHROMIUM`` (:data:`CHROMIUM_ENV`) when it is set, a path or a name on
-    ``PATH`` (``None`` if it names no executable), else the first of the usual names on
-    ``PATH``.
-    """
-    named = os.environ.get(CHROMIUM_ENV)
-    if named:
-        found = shutil.which(named)
-        return Path(found) if found else None
-    for candidate in _CANDIDATES:
-        found = shutil.which(candidate)
-        if found:
-            return Path(found)
-    return None
-
-
-def _chromium_or_error() -> Path:
-    """:func:`find_chromium`, or the error that says why there is none."""
-    found = find_chromium()
-    if found is not None:
-        return found
-    named = os.environ.get(CHROMIUM_ENV)
-    if named:
-        raise RenderError(
-            f"{CHROMIUM_ENV}={named} is not an executable file or a command on PATH; "
-            "point it at a Chrome or Chromium, or unset it to use chromium-headless-shell "
-            "or chromium from PATH"
-        )
-    raise RenderError(_NOT_FOUND)
-
-
 def launch_browser(
     chromium: Path | None = None, *, size_px: tuple[int, int] = (1000, 750), warm: bool = True
 ) -> Browser:
@@ -135,7 +88,7 @@ def launch_browser(
     RenderError
         If there is no Chromium or it does not start.
     """
-    return Browser(Devtools(chromium or _chromium_or_error(), _FLAGS), size_px, warm=warm)
+    return Browser(Devtools(chromium or require_chromium(), _FLAGS), size_px, warm=warm)
 
 
 class StillJob:
@@ -277,7 +230,7 @@ def start_still(
     """
     owns = browser is None
     if owns:
-        chromium = chromium or _chromium_or_error()
+        chromium = chromium or require_chromium()
     page = Path(html_path).read_text(encoding="utf-8")
     if "</body>" not in page:
         raise RenderError(f"{html_path} is not an HTML page with a body")

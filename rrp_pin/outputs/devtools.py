@@ -5,14 +5,9 @@ JSON messages ended by a NUL byte. A reader thread dispatches replies to the cal
 wait for them (by ``id``) and keeps events for :meth:`Devtools.wait_event`. Started early,
 the browser comes up while the caller does other work (about 0.6 s here).
 
-Nothing of a browser outlives it in the temp folder, however the run ends. Each browser
-has one work folder, ``$TMPDIR/rrp-pin-<pid>-*`` (``<pid>`` that of the process that
-started it), which holds its profile, the pages it is shown and Chromium's own
-``TMPDIR``. :meth:`Devtools.close` asks Chromium to close, so that it cleans up, and
-removes the folder. Chromium is started by a small ``sh`` that outlives this process:
-when this process dies (SIGTERM, ``kill -9``), the pipe closes, Chromium exits, and the
-``sh`` removes the folder. Folders left when even that could not run (the ``sh`` killed
-too, a power cut) are removed by the next browser started (:func:`remove_stale_folders`).
+Nothing of a browser outlives it in the temp folder, however the run ends: it runs in a
+work folder of its own (:mod:`rrp_pin.outputs.chromium`), removed when it is closed or
+this process dies.
 """
 
 from __future__ import annotations
@@ -20,96 +15,19 @@ from __future__ import annotations
 import contextlib
 import json
 import os
-import re
-import secrets
 import shutil
 import signal
 import subprocess
-import tempfile
 import threading
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from rrp_pin.errors import RenderError
+from rrp_pin.outputs.chromium import keeper_command, work_folder
 
-__all__ = ["FOLDER_PREFIX", "Devtools", "remove_stale_folders"]
+__all__ = ["Devtools"]
 
-FOLDER_PREFIX = "rrp-pin-"
-"""Start of the name of every work folder this package makes in the temp folder."""
-
-_FOLDER = re.compile(rf"{FOLDER_PREFIX}([1-9][0-9]{{0,9}})-[A-Za-z0-9_]+")
 _CLOSE_GRACE_S = 2.0
-# Puts the pipe on Chromium's fds 3 and 4 (given as this sh's stdin and stdout), keeps no
-# copy of them (so that Chromium and the reader see the pipe close), waits for Chromium,
-# and removes the work folder if the process that started it is gone (else that process
-# removes it); exits with Chromium's status.
-_KEEPER = """owner=$1 work=$2
-shift 2
-exec 3<&0 4>&1 </dev/null >/dev/null
-"$@" &
-exec 3<&- 4>&-
-wait $!
-status=$?
-kill -0 "$owner" 2>/dev/null || rm -rf -- "$work"
-exit $status
-"""
-
-
-def _is_dead(pid: int) -> bool:
-    """Whether no process has this pid (a process of another user is alive)."""
-    if pid == os.getpid():
-        return False
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return True
-    except (OSError, OverflowError):
-        return False
-    return False
-
-
-def remove_stale_folders(temp_dir: Path | None = None) -> list[Path]:
-    """Remove the work folders of processes that are gone.
-
-    Only folders named ``rrp-pin-<pid>-*`` (:data:`FOLDER_PREFIX`), owned by this user,
-    whose ``<pid>`` is not a running process. Each is first renamed to a name with this
-    process's pid, so that of several runs sweeping at once one removes it and the others
-    leave it (and a sweep cut short is finished by the next).
-
-    Parameters
-    ----------
-    temp_dir
-        The folder to sweep; :func:`tempfile.gettempdir` when omitted.
-
-    Returns
-    -------
-    list of Path
-        The folders removed, by their names before the sweep.
-    """
-    if os.name != "posix":  # os.kill(pid, 0) is not a probe elsewhere
-        return []
-    folder = Path(temp_dir) if temp_dir is not None else Path(tempfile.gettempdir())
-    try:
-        entries = list(os.scandir(folder))
-    except OSError:
-        return []
-    removed = []
-    for entry in entries:
-        match = _FOLDER.fullmatch(entry.name)
-        if match is None or not _is_dead(int(match[1])):
-            continue
-        claimed = folder / f"{FOLDER_PREFIX}{os.getpid()}-stale{secrets.token_hex(6)}"
-        try:
-            if not entry.is_dir(follow_symlinks=False):
-                continue
-            if entry.stat(follow_symlinks=False).st_uid != os.getuid():
-                continue
-            os.rename(entry.path, claimed)
-        except OSError:  # gone meanwhile (another run took it), or not ours to move
-            continue
-        shutil.rmtree(claimed, ignore_errors=True)
-        removed.append(Path(entry.path))
-    return removed
 
 
 class Devtools:
@@ -123,7 +41,8 @@ class Devtools:
         Command-line flags (headless, no network, ...); a fresh profile is added.
     temp_dir
         Where the work folder goes (and which folder is swept of stale ones, see
-        :func:`remove_stale_folders`); :func:`tempfile.gettempdir` when omitted.
+        :func:`~rrp_pin.outputs.chromium.remove_stale_folders`); the temp folder when
+        omitted.
 
     Attributes
     ----------
@@ -142,8 +61,7 @@ class Devtools:
         self.chromium = chromium
         if not (os.path.isfile(chromium) and os.access(chromium, os.X_OK)):
             raise RenderError(f"{chromium} did not run: it is not an executable file")
-        remove_stale_folders(temp_dir)
-        self.work = Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-", dir=temp_dir))
+        self.work = work_folder(temp_dir)
         (self.work / "tmp").mkdir()
         self._errors = (self.work / "stderr.txt").open("w+", encoding="utf-8")
         self._lock = threading.Condition()
@@ -154,12 +72,6 @@ class Devtools:
         self._stopped = False  # close() was called
         self._write_lock = threading.Lock()
         command = [
-            "/bin/sh",
-            "-c",
-            _KEEPER,
-            "rrp-pin-chromium",
-            str(os.getpid()),
-            str(self.work),
             str(chromium),
             *flags,
             f"--user-data-dir={self.work / 'profile'}",
@@ -170,7 +82,7 @@ class Devtools:
         events_read, events_write = os.pipe()
         try:
             self._process = subprocess.Popen(
-                command,
+                keeper_command(self.work, command),
                 stdin=commands_read,
                 stdout=events_write,
                 stderr=self._errors,

@@ -19,7 +19,7 @@ import pytest
 from temp_folder import BLANK_PAGE, dead_pid, fresh_temp_dir
 
 from rrp_pin.outputs.browser import CHROMIUM_ENV, launch_browser, render_still
-from rrp_pin.outputs.devtools import remove_stale_folders
+from rrp_pin.outputs.chromium import remove_stale_folders
 
 SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "analyze.py"
 # Starts the command with Ctrl-C handled as in a terminal (a test runner may ignore it).

@@ -1,0 +1,184 @@
+"""Which Chromium runs the stills, and the work folder it runs in, which nothing outlives.
+
+Each browser has one work folder, ``$TMPDIR/rrp-pin-<pid>-*`` (``<pid>`` that of the
+process that started it), which holds its profile, the pages it is shown and Chromium's
+own ``TMPDIR``. :meth:`rrp_pin.outputs.devtools.Devtools.close` asks Chromium to close,
+so that it cleans up, and removes the folder. Chromium is started by a small ``sh``
+(:func:`keeper_command`) that outlives this process: when this process dies (SIGTERM,
+``kill -9``), the pipe closes, Chromium exits, and the ``sh`` removes the folder. Folders
+left when even that could not run (the ``sh`` killed too, a power cut) are removed when
+the next browser starts (:func:`remove_stale_folders`).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import secrets
+import shutil
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+
+from rrp_pin.errors import RenderError
+
+__all__ = [
+    "CHROMIUM_ENV",
+    "FOLDER_PREFIX",
+    "find_chromium",
+    "keeper_command",
+    "remove_stale_folders",
+    "require_chromium",
+    "work_folder",
+]
+
+CHROMIUM_ENV = "RRP_PIN_CHROMIUM"
+"""Environment variable that names the Chromium executable to use."""
+
+_CANDIDATES = (
+    "chromium-headless-shell",
+    "chromium",
+    "chromium-browser",
+    "google-chrome",
+    "google-chrome-stable",
+)
+_NOT_FOUND = (
+    "no Chromium found; install Debian's chromium-headless-shell (or chromium) "
+    f"or set {CHROMIUM_ENV}"
+)
+
+
+def find_chromium() -> Path | None:
+    """The Chromium executable to use, or ``None`` if there is none.
+
+    ``$RRP_PIN_CHROMIUM`` (:data:`CHROMIUM_ENV`) when it is set, a path or a name on
+    ``PATH`` (``None`` if it names no executable); else the first of
+    ``chromium-headless-shell``, ``chromium``, ``chromium-browser``, ``google-chrome`` on
+    ``PATH``.
+    """
+    named = os.environ.get(CHROMIUM_ENV)
+    if named:
+        found = shutil.which(named)
+        return Path(found) if found else None
+    for candidate in _CANDIDATES:
+        found = shutil.which(candidate)
+        if found:
+            return Path(found)
+    return None
+
+
+def require_chromium() -> Path:
+    """:func:`find_chromium`, or the error that says why there is none.
+
+    Raises
+    ------
+    RenderError
+        If there is none: naming ``$RRP_PIN_CHROMIUM`` and its value when it is set.
+    """
+    found, named = find_chromium(), os.environ.get(CHROMIUM_ENV)
+    if found is None and named:
+        raise RenderError(
+            f"{CHROMIUM_ENV}={named} is not an executable file or a command on PATH; "
+            "point it at a Chrome or Chromium, or unset it"
+        )
+    if found is None:
+        raise RenderError(_NOT_FOUND)
+    return found
+
+
+FOLDER_PREFIX = "rrp-pin-"
+"""Start of the name of every work folder this package makes in the temp folder."""
+
+_FOLDER = re.compile(rf"{FOLDER_PREFIX}([1-9][0-9]{{0,9}})-[A-Za-z0-9_]+")
+# Puts the pipe on Chromium's fds 3 and 4 (given as this sh's stdin and stdout), keeps no
+# copy of them (so that Chromium and the reader see the pipe close), waits for Chromium,
+# and removes the work folder if the process that started it is gone (else that process
+# removes it); exits with Chromium's status.
+_KEEPER = """owner=$1 work=$2
+shift 2
+exec 3<&0 4>&1 </dev/null >/dev/null
+"$@" &
+exec 3<&- 4>&-
+wait $!
+status=$?
+kill -0 "$owner" 2>/dev/null || rm -rf -- "$work"
+exit $status
+"""
+
+
+def keeper_command(work: Path, command: Sequence[str]) -> list[str]:
+    """The command that runs ``command`` (Chromium) and removes ``work`` if this process dies.
+
+    The command's stdin and stdout become its fds 3 and 4 (``--remote-debugging-pipe``);
+    its exit status is the command's.
+    """
+    return ["/bin/sh", "-c", _KEEPER, "rrp-pin-chromium", str(os.getpid()), str(work), *command]
+
+
+def work_folder(temp_dir: Path | None = None) -> Path:
+    """A new work folder ``rrp-pin-<pid>-*`` in ``temp_dir``, once stale ones are removed.
+
+    Parameters
+    ----------
+    temp_dir
+        Where; :func:`tempfile.gettempdir` when omitted.
+    """
+    remove_stale_folders(temp_dir)
+    return Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-", dir=temp_dir))
+
+
+def remove_stale_folders(temp_dir: Path | None = None) -> list[Path]:
+    """Remove the work folders of processes that are gone.
+
+    Only folders named ``rrp-pin-<pid>-*`` (:data:`FOLDER_PREFIX`), owned by this user,
+    whose ``<pid>`` is not a running process. Each is first renamed to a name with this
+    process's pid, so that of several runs sweeping at once one removes it and the others
+    leave it (and a sweep cut short is finished by the next).
+
+    Parameters
+    ----------
+    temp_dir
+        The folder to sweep; :func:`tempfile.gettempdir` when omitted.
+
+    Returns
+    -------
+    list of Path
+        The folders removed, by their names before the sweep.
+    """
+    if os.name != "posix":  # os.kill(pid, 0) is not a probe elsewhere
+        return []
+    folder = Path(temp_dir) if temp_dir is not None else Path(tempfile.gettempdir())
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return []
+    removed = []
+    for entry in entries:
+        match = _FOLDER.fullmatch(entry.name)
+        if match is None or not _is_dead(int(match[1])):
+            continue
+        claimed = folder / f"{FOLDER_PREFIX}{os.getpid()}-stale{secrets.token_hex(6)}"
+        try:
+            if not entry.is_dir(follow_symlinks=False):
+                continue
+            if entry.stat(follow_symlinks=False).st_uid != os.getuid():
+                continue
+            os.rename(entry.path, claimed)
+        except OSError:  # gone meanwhile (another run took it), or not ours to move
+            continue
+        shutil.rmtree(claimed, ignore_errors=True)
+        removed.append(Path(entry.path))
+    return removed
+
+
+def _is_dead(pid: int) -> bool:
+    """Whether no process has this pid (a process of another user is alive)."""
+    if pid == os.getpid():
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except (OSError, OverflowError):
+        return False
+    return False
