@@ -19,6 +19,7 @@ import shutil
 import signal
 import subprocess
 import threading
+import weakref
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -28,6 +29,26 @@ from rrp_pin.outputs.chromium import keeper_command, work_folder
 __all__ = ["Devtools"]
 
 _CLOSE_GRACE_S = 2.0
+_OPEN: weakref.WeakSet[Devtools] = weakref.WeakSet()
+
+
+def _drop_pipes_in_child() -> None:
+    """In a forked child (the figures): let go of every browser's pipe.
+
+    Else the child would hold the end Chromium reads, and a Chromium whose run is killed
+    would not see its pipe close until the child ends. An fd is closed only if it is still
+    that pipe (its number may have been reused since).
+    """
+    for devtools in list(_OPEN):
+        devtools._stopped, devtools._out = True, None
+        for fd, pipe in devtools._pipes.items():
+            with contextlib.suppress(OSError):
+                if (os.fstat(fd).st_dev, os.fstat(fd).st_ino) == pipe:
+                    os.close(fd)
+    _OPEN.clear()
+
+
+os.register_at_fork(after_in_child=_drop_pipes_in_child)
 
 
 class Devtools:
@@ -98,10 +119,14 @@ class Devtools:
             os.close(commands_read)
             os.close(events_write)
         self._out: int | None = commands_write
+        self._pipes = {
+            fd: (os.fstat(fd).st_dev, os.fstat(fd).st_ino) for fd in (commands_write, events_read)
+        }
         self._reader = threading.Thread(
             target=self._read, args=(events_read,), name="rrp-pin-devtools", daemon=True
         )
         self._reader.start()
+        _OPEN.add(self)
 
     def call(
         self,
@@ -198,6 +223,7 @@ class Devtools:
         if self._stopped:
             return
         self._stopped = True
+        _OPEN.discard(self)
         asked = self._write_lock.acquire(timeout=_CLOSE_GRACE_S)  # else a writer is stuck
         if asked:
             try:

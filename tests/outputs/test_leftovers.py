@@ -178,3 +178,40 @@ def _command_of(pid: str | int) -> bytes:
         return Path(f"/proc/{pid}/cmdline").read_bytes()
     except OSError:
         return b""
+
+
+_WITH_A_FORKED_CHILD = """
+import multiprocessing, sys, time
+from pathlib import Path
+from rrp_pin.outputs.devtools import Devtools
+
+devtools = Devtools(Path(sys.argv[1]), [])
+child = multiprocessing.get_context("fork").Process(target=time.sleep, args=(60,))
+child.start()
+print(child.pid, devtools.work, flush=True)
+time.sleep(60)
+"""
+
+
+def test_a_killed_run_frees_chromium_even_while_its_forked_child_runs(tmp_path):
+    """The figures' child does not hold Chromium's pipe open after the run is killed."""
+    fake = tmp_path / "fake-chromium"
+    fake.write_text("#!/bin/sh\nexec cat <&3 >/dev/null\n")  # ends when the pipe closes
+    fake.chmod(0o755)
+    tmp_dir = tmp_path / "tmp"
+    tmp_dir.mkdir()
+    run = subprocess.Popen(
+        [sys.executable, "-c", _WITH_A_FORKED_CHILD, str(fake)],
+        env={**os.environ, "TMPDIR": str(tmp_dir)},
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    child, work = run.stdout.readline().split()
+    try:
+        assert Path(work).parent == tmp_dir
+        run.kill()
+        run.wait()
+        assert _eventually_empty(tmp_dir, timeout_s=10.0) == []  # not after the child's 60 s
+    finally:
+        os.kill(int(child), signal.SIGKILL)
+        run.stdout.close()
