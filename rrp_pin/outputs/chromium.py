@@ -3,11 +3,11 @@
 Each browser has one work folder, ``$TMPDIR/rrp-pin-<pid>-*`` (``<pid>`` that of the
 process that started it), which holds its profile, the pages it is shown and Chromium's
 own ``TMPDIR``. :meth:`rrp_pin.outputs.devtools.Devtools.close` asks Chromium to close,
-so that it cleans up, and removes the folder. Chromium is started by a small ``sh``
-(:func:`keeper_command`) that outlives this process: when this process dies (SIGTERM,
-``kill -9``), the pipe closes, Chromium exits, and the ``sh`` removes the folder. Folders
-left when even that could not run (the ``sh`` killed too, a power cut) are removed when
-the next browser starts (:func:`remove_stale_folders`).
+so that it cleans up. Chromium is started by a small ``sh`` (:func:`keeper_command`)
+that removes the folder once Chromium has ended, and outlives this process: when this
+process dies (SIGTERM, ``kill -9``), the pipe closes, Chromium exits, and the ``sh``
+removes the folder. Folders left when even that could not run (the ``sh`` killed too, a
+power cut) are removed when the next browser starts (:func:`remove_stale_folders`).
 """
 
 from __future__ import annotations
@@ -92,27 +92,29 @@ FOLDER_PREFIX = "rrp-pin-"
 _FOLDER = re.compile(rf"{FOLDER_PREFIX}([1-9][0-9]{{0,9}})-[A-Za-z0-9_]+")
 # Puts the pipe on Chromium's fds 3 and 4 (given as this sh's stdin and stdout), keeps no
 # copy of them (so that Chromium and the reader see the pipe close), waits for Chromium,
-# and removes the work folder if the process that started it is gone (else that process
-# removes it); exits with Chromium's status.
-_KEEPER = """owner=$1 work=$2
-shift 2
+# removes the work folder (again a second later if a helper process of Chromium was still
+# writing into it) and exits with Chromium's status. Chromium ends when it is closed, when
+# the pipe closes (the process that started it died) or when it crashes: in every case
+# the folder has served.
+_KEEPER = """work=$1
+shift
 exec 3<&0 4>&1 </dev/null >/dev/null
 "$@" &
 exec 3<&- 4>&-
 wait $!
 status=$?
-kill -0 "$owner" 2>/dev/null || rm -rf -- "$work"
+rm -rf -- "$work" 2>/dev/null || { sleep 1; rm -rf -- "$work"; }
 exit $status
 """
 
 
 def keeper_command(work: Path, command: Sequence[str]) -> list[str]:
-    """The command that runs ``command`` (Chromium) and removes ``work`` if this process dies.
+    """The command that runs ``command`` (Chromium), then removes ``work`` (if this died too).
 
     The command's stdin and stdout become its fds 3 and 4 (``--remote-debugging-pipe``);
     its exit status is the command's.
     """
-    return ["/bin/sh", "-c", _KEEPER, "rrp-pin-chromium", str(os.getpid()), str(work), *command]
+    return ["/bin/sh", "-c", _KEEPER, "rrp-pin-chromium", str(work), *command]
 
 
 def work_folder(temp_dir: Path | None = None) -> Path:

@@ -122,6 +122,7 @@ class Browser:
         self.chromium = devtools.chromium
         self.size_px = size_px
         self._tab: Tab | None = None
+        self._opened = False
         self._page = devtools.work / "viewer.html"
         self._thread = threading.Thread(target=self._open, name="rrp-pin-viewer", daemon=True)
         if warm:
@@ -135,11 +136,15 @@ class Browser:
         meshcat in the thread while the main thread imports it too deadlocks Python's
         module locks.
         """
-        if self._thread.is_alive() or self._page.exists():
+        if self._opened:
             return
+        self._opened = True
         from rrp_pin.outputs.meshcat_window import RecordingWindow
 
-        self._page.write_text(RecordingWindow().get_scene(), encoding="utf-8")
+        try:
+            self._page.write_text(RecordingWindow().get_scene(), encoding="utf-8")
+        except OSError:  # the work folder is gone with a Chromium that crashed: no tab
+            return
         self._thread.start()
 
     def _open(self) -> None:  # no imports here (see above)

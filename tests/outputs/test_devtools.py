@@ -65,7 +65,7 @@ def test_chromium_gets_its_temp_folder_and_profile_in_the_work_folder(temp_dir, 
     chromium_tmp, *args = seen.read_text().split()
     assert chromium_tmp == str(work / "tmp")
     assert f"--user-data-dir={work / 'profile'}" in args
-    assert work.exists()  # this process is alive: its own to remove
+    assert not work.exists()  # removed once Chromium ended, by the sh that started it
     devtools.close()
     devtools.close()  # again: nothing
     assert list(temp_dir.iterdir()) == []

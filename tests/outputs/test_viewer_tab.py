@@ -116,3 +116,11 @@ def test_a_cold_browser_opens_its_viewer_tab_when_asked_once(tmp_path):
     assert browser.take_tab(SIZE) == ("t", "s")
     assert browser.take_tab(SIZE) is None
     browser.close()
+
+
+def test_a_browser_whose_work_folder_is_gone_opens_no_tab(tmp_path):
+    """Chromium crashed, and its folder went with it: the still is drawn without the tab."""
+    browser = Browser(_FakeDevtools(tmp_path / "gone"), SIZE, warm=True)
+    browser.open_viewer()
+    assert browser.take_tab(SIZE) is None
+    browser.close()
