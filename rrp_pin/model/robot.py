@@ -77,12 +77,10 @@ class Robot(Efforts):
     _q_full: Array = field(repr=False)
     _locked_names: tuple[str, ...] = field(repr=False)
     coordinates: JointCoordinates = field(init=False, repr=False)
-    _data: pinocchio.Data = field(init=False, repr=False)
     _tip_id: int = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         self.coordinates = JointCoordinates.of(self.model, str(self.urdf_path))
-        self._data = self.model.createData()
         frame = TIP_OFFSET_FRAME if self.spec.tip_offset is not None else self.tip_frame
         self._tip_id = frame_id(self.model, frame)
 
