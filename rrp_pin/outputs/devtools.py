@@ -82,9 +82,14 @@ class Devtools:
         self.chromium = chromium
         if not (os.path.isfile(chromium) and os.access(chromium, os.X_OK)):
             raise RenderError(f"{chromium} did not run: it is not an executable file")
-        self.work = work_folder(temp_dir)
-        (self.work / "tmp").mkdir()
-        self._errors = (self.work / "stderr.txt").open("w+", encoding="utf-8")
+        try:
+            self.work = work_folder(temp_dir)
+            (self.work / "tmp").mkdir()
+            self._errors = (self.work / "stderr.txt").open("w+", encoding="utf-8")
+        except OSError as error:
+            if hasattr(self, "work"):
+                shutil.rmtree(self.work, ignore_errors=True)
+            raise RenderError(f"no work folder for {chromium}: {error}") from None
         self._lock = threading.Condition()
         self._replies: dict[int, dict] = {}
         self._events: list[dict] = []

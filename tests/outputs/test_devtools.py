@@ -134,3 +134,10 @@ def test_a_writer_stuck_on_a_browser_that_does_not_read_is_freed_by_close(
     assert _our_threads() == []
     assert raised == []
     assert list(temp_dir.iterdir()) == []
+
+
+def test_a_temp_folder_that_cannot_be_written_is_a_render_error(tmp_path, chromium):
+    blocked = tmp_path / "a-file"
+    blocked.write_text("not a folder")
+    with pytest.raises(RenderError, match=r"^cannot render the scene still: no work folder for "):
+        Devtools(chromium, [], temp_dir=blocked)
