@@ -48,7 +48,8 @@ def _drop_pipes_in_child() -> None:
     _OPEN.clear()
 
 
-os.register_at_fork(after_in_child=_drop_pipes_in_child)
+if hasattr(os, "register_at_fork"):  # POSIX
+    os.register_at_fork(after_in_child=_drop_pipes_in_child)
 
 
 class Devtools:
