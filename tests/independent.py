@@ -30,6 +30,7 @@ OUTPUT_FILES = (
     "joint_speeds.png",
     "force_capability.png",
     "scene.html",
+    "seed-errata.md",
     "scene.png",
     "report.md",
     "summary.json",

@@ -259,7 +259,7 @@ def test_every_make_figures_comment_names_every_figure(where, seed_figure_keys):
 
 def test_the_readme_names_every_file_of_the_seed_run_and_every_summary_key(seed_out):
     quick_start = _section(README.read_text(encoding="utf-8"), "Quick start")
-    named = set(re.findall(r"`([\w.]+\.\w+)`", quick_start))
+    named = set(re.findall(r"`([\w.-]+\.\w+)`", quick_start))
     written = {p.name for p in seed_out.iterdir()} | {"scene.png"}  # the run had no still
     assert written - named == set()
     summary = json.loads((seed_out / "summary.json").read_text(encoding="utf-8"))
@@ -485,7 +485,7 @@ def test_the_usage_pages_columns_are_the_seed_runs(seed_out, seed_analysis):
 
 def test_the_usage_pages_outputs_are_the_files_of_a_run(seed_out):
     rows = _table_rows(DOCS / "usage.md", "file")
-    named = {name for row in rows for name in re.findall(r"`([\w.]+\.\w+)`", row[0])}
+    named = {name for row in rows for name in re.findall(r"`([\w.-]+\.\w+)`", row[0])}
     assert {p.name for p in seed_out.iterdir()} | {"scene.png"} <= named
     text = (DOCS / "usage.md").read_text(encoding="utf-8")
     summary_row = next(line for line in text.splitlines() if line.startswith("| `summary.json`"))

@@ -16,7 +16,7 @@ def test_wheel_carries_the_xacro_and_the_installed_package_finds_it(tmp_path):
     source.mkdir()
     for name in ("pyproject.toml", "README.md"):
         shutil.copy(ROOT / name, source / name)
-    for folder in ("rrp_pin", "urdf"):
+    for folder in ("rrp_pin", "urdf", "docs"):
         shutil.copytree(
             ROOT / folder, source / folder, ignore=shutil.ignore_patterns("__pycache__")
         )
@@ -38,6 +38,7 @@ def test_wheel_carries_the_xacro_and_the_installed_package_finds_it(tmp_path):
     names = zipfile.ZipFile(wheel).namelist()
     assert "rrp_pin/urdf/rrp.urdf.xacro" in names
     assert "rrp_pin/data/seed_appendix_a1.csv" in names
+    assert [n for n in names if n.startswith("rrp_pin/docs/")] == ["rrp_pin/docs/seed-errata.md"]
 
     site = tmp_path / "site"
     subprocess.run(
@@ -49,7 +50,7 @@ def test_wheel_carries_the_xacro_and_the_installed_package_finds_it(tmp_path):
         "import rrp_pin, rrp_pin.model as m, rrp_pin.outputs.seed_table as s; "
         "arm = rrp_pin.build_arm(d1=0.2); "
         "print(rrp_pin.__file__); print(m.xacro_file()); print(arm.fk(arm.params.home).tolist()); "
-        "print(len(s.load_appendix()[0]))"
+        "print(len(s.load_appendix()[0])); print(len(s.errata_text()))"
     )
     result = subprocess.run(
         [sys.executable, "-c", probe],
@@ -59,11 +60,13 @@ def test_wheel_carries_the_xacro_and_the_installed_package_finds_it(tmp_path):
         text=True,
         check=True,
     )
-    package_file, xacro_path, home, rows = result.stdout.splitlines()
+    package_file, xacro_path, home, rows, errata = result.stdout.splitlines()
     assert Path(package_file).is_relative_to(site)
     assert Path(xacro_path) == site / "rrp_pin" / "urdf" / "rrp.urdf.xacro"
     assert home == "[0.125, 0.0, 0.2]"
     assert rows == "27"
+    # The installed copy: the site folder has no docs/ of a checkout to fall back on.
+    assert int(errata) == len((ROOT / "docs" / "seed-errata.md").read_text(encoding="utf-8"))
 
 
 def test_importing_the_package_stays_light():

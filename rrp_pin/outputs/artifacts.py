@@ -11,7 +11,6 @@ next run knows what it may replace.
 from __future__ import annotations
 
 import contextlib
-import os
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -25,6 +24,7 @@ from rrp_pin.outputs.figure_job import start_figures
 from rrp_pin.outputs.files import staged_output, write_reactions_csv
 from rrp_pin.outputs.plots import PLOT_FILES
 from rrp_pin.outputs.report import ReportFiles, report_markdown
+from rrp_pin.outputs.seed_table import SEED_ERRATA_MD, errata_text, is_seed_case
 from rrp_pin.outputs.summary import SUMMARY_JSON, summary_json
 from rrp_pin.outputs.viewer_tab import Browser
 from rrp_pin.result import Analysis
@@ -36,8 +36,15 @@ __all__ = ["SCENE_PNG", "Written", "write_artifacts"]
 SCENE_PNG = "scene.png"
 """File name of the still of the 3D scene."""
 
-_ERRATA = Path(__file__).resolve().parents[2] / "docs" / "seed-errata.md"
-_OTHER_FILES = ("rrp.urdf", SCENE_PNG, *ENVELOPE_FILES, EQUATIONS_MD, "report.md", SUMMARY_JSON)
+_OTHER_FILES = (
+    "rrp.urdf",
+    SEED_ERRATA_MD,
+    SCENE_PNG,
+    *ENVELOPE_FILES,
+    EQUATIONS_MD,
+    "report.md",
+    SUMMARY_JSON,
+)
 """Files a run may write beyond its first names: rrp-pin before issue 23 kept an earlier
 run's files that a later run did not write, unlisted in the later ``summary.json``."""
 
@@ -56,13 +63,6 @@ class Written:
 
     files: tuple[Path, ...]
     notes: tuple[str, ...] = field(default=())
-
-
-def _errata_link(out_dir: Path) -> str:
-    """Relative link from the output folder to the errata page of this checkout, if any."""
-    if _ERRATA.is_file():
-        return Path(os.path.relpath(_ERRATA, out_dir.resolve())).as_posix()
-    return "docs/seed-errata.md"
 
 
 def _without_still(files: ReportFiles, notes: list[str], error: RenderError) -> ReportFiles:
@@ -152,7 +152,7 @@ def write_artifacts(
             jobs.callback(figures.cancel)
         with clock.stage("snapshot"):
             files = ReportFiles(
-                errata=_errata_link(out_dir), equations_md=EQUATIONS_MD if with_equations else None
+                errata=SEED_ERRATA_MD, equations_md=EQUATIONS_MD if with_equations else None
             )
             still_job = None
             try:
@@ -187,10 +187,18 @@ def write_artifacts(
         with clock.stage("writing"):
             write_reactions_csv(analysis, staging / "reactions.csv")
             (staging / arm.urdf_filename).write_text(arm.urdf, encoding="utf-8")
+            if is_seed_case(analysis):  # the report's comparison links it: it travels along
+                (staging / SEED_ERRATA_MD).write_text(errata_text(), encoding="utf-8")
+                names.append(SEED_ERRATA_MD)
             if with_equations and eqs is not None:
                 (staging / EQUATIONS_MD).write_text(equations_markdown(eqs), encoding="utf-8")
             if with_envelope and isinstance(arm, Arm):
-                env = envelope(arm, analysis.case.force_world, analysis.case.gravity_world)
+                env = envelope(
+                    arm,
+                    analysis.case.force_world,
+                    analysis.case.gravity_world,
+                    moment_world=analysis.case.moment_world,
+                )
                 envelope_figure(env, analysis).savefig(
                     staging / ENVELOPE_FILES[0], format="png", metadata={"Software": None}
                 )

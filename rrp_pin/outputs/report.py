@@ -52,7 +52,8 @@ class ReportFiles:
     scene_note
         Why there is no still (one line), when there is none.
     errata
-        Link to ``docs/seed-errata.md``.
+        Link to the errata page: ``seed-errata.md`` beside a written report (the run copies
+        it there), ``docs/seed-errata.md`` of the checkout by default.
     polytope_n_per_m
         The scale the scene draws the force polytope at [N per m] (``inf``: not drawn).
     equations_md

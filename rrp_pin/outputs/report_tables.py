@@ -134,7 +134,7 @@ def seed_section(analysis: Analysis, errata_link: str) -> list[str]:
         "with this analysis to the report's printed precision (half a unit of the last",
         "printed digit; the gravitational columns compared with the report's opposite sign,",
         f"erratum E1). The {len(comparison.differences)} others are explained in",
-        f"[docs/seed-errata.md]({errata_link}): "
+        f"the [seed errata]({errata_link}): "
         + ", ".join(f"{n} by {e} ({_ERRATA_NAMES[e]})" for e, n in counts.items() if n)
         + ".",
         "",

@@ -14,6 +14,7 @@ from __future__ import annotations
 import csv
 from dataclasses import dataclass
 from importlib import resources
+from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
@@ -23,15 +24,20 @@ from rrp_pin.result import Analysis
 
 __all__ = [
     "SEED_COLUMNS",
+    "SEED_ERRATA_MD",
     "CellDifference",
     "SeedColumn",
     "SeedComparison",
     "compare_with_seed",
+    "errata_text",
     "is_seed_case",
     "load_appendix",
 ]
 
 Array = NDArray[np.float64]
+
+SEED_ERRATA_MD = "seed-errata.md"
+"""File name of the errata page, in the docs and in a seed run's output folder."""
 
 
 @dataclass(frozen=True)
@@ -135,6 +141,18 @@ def load_appendix() -> tuple[Array, dict[str, Array]]:
     rows = list(csv.DictReader(text.splitlines()))
     times = np.array([float(row["t_s"]) for row in rows])
     return times, {c.name: np.array([float(row[c.name]) for row in rows]) for c in SEED_COLUMNS}
+
+
+def errata_text() -> str:
+    """The errata page ``docs/seed-errata.md``: the packaged copy, else the checkout's.
+
+    A wheel carries it as ``rrp_pin/docs/seed-errata.md`` (``pyproject.toml`` maps the
+    file there); a source checkout or an editable install reads it from ``docs/``.
+    """
+    packaged = resources.files("rrp_pin") / "docs" / SEED_ERRATA_MD
+    if packaged.is_file():
+        return packaged.read_text(encoding="utf-8")
+    return (Path(__file__).resolve().parents[2] / "docs" / SEED_ERRATA_MD).read_text("utf-8")
 
 
 def is_seed_case(analysis: Analysis) -> bool:

@@ -23,8 +23,9 @@ def test_files_are_listed_in_order_and_the_report_links_the_errata(tmp_path, see
     assert written.notes == ()
     assert all(p.is_file() for p in written.files)
     report = (out / "report.md").read_text()
-    (link,) = re.findall(r"\[docs/seed-errata.md\]\(([^)]+)\)", report)
-    assert (out / link).resolve() == ERRATA
+    (link,) = re.findall(r"the \[seed errata\]\(([^)]+)\)", report)
+    assert link == "seed-errata.md"  # beside the report: it resolves wherever the folder goes
+    assert (out / link).read_text(encoding="utf-8") == ERRATA.read_text(encoding="utf-8")
     assert (out / "rrp.urdf").read_text() == seed_arm.urdf
 
 

@@ -98,7 +98,7 @@ def test_seed_comparison_lists_each_disagreeing_cell_with_its_erratum(seed_analy
     assert float(row[2]) == appendix["gravity_tau2_Nmm"][i]
     assert float(row[3]) == pytest.approx(-1e3 * seed_analysis.gravity[i, 1], abs=5e-4)
     assert "134 agree" in seed_report
-    assert "[docs/seed-errata.md](docs/seed-errata.md)" in seed_report
+    assert "the [seed errata](docs/seed-errata.md): " in seed_report
     assert "opposite sign (erratum E1)" in seed_report
 
 
