@@ -132,8 +132,8 @@ def test_any_config_gives_a_clean_result_or_one_line_and_an_untouched_folder(tmp
     config.write_text(text, encoding="utf-8")
     out = tmp_path / "out"
     out.mkdir(exist_ok=True)
-    (out / "reactions.csv").write_text("an earlier good result\n")
-    (out / "mine.txt").write_text("the user's own file\n")
+    (out / "reactions.csv").write_text("an earlier good result\n")  # an earlier run's folder
+    (out / "summary.json").write_text('{"files": ["reactions.csv", "summary.json"]}')
     before = _digest(out)
     stdout, stderr = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
@@ -149,6 +149,7 @@ def test_any_config_gives_a_clean_result_or_one_line_and_an_untouched_folder(tmp
         assert _digest(out) == before
         return
     assert all(line.startswith("warning: ") for line in errors)
-    assert {p.name for p in out.iterdir()} == OUTPUTS | {"mine.txt"}
+    written = json.loads((out / "summary.json").read_text(encoding="utf-8"))["files"]
+    assert {p.name for p in out.iterdir()} == set(written)  # replaced whole: nothing older
+    assert set(written) - {"seed-errata.md"} == OUTPUTS - {"seed-errata.md"}
     assert (out / "reactions.csv").read_text().startswith("t_s,theta1_rad,theta2_rad,s3_m,")
-    assert (out / "mine.txt").read_text() == "the user's own file\n"
