@@ -127,9 +127,9 @@ def test_without_chromium_the_run_says_so_in_one_line_and_goes_on(tmp_path, monk
     result = run(cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert result.stderr == (
-        "note: cannot render the scene still: no Chromium found; install Debian's "
-        "chromium-headless-shell (or chromium) or set RRP_PIN_CHROMIUM; going on without "
-        "scene.png\n"
+        f"note: cannot render the scene still: RRP_PIN_CHROMIUM={tmp_path / 'no-such-browser'} "
+        "is not an executable file or a command on PATH; point it at a Chrome or Chromium, or "
+        "unset it; going on without scene.png\n"
     )
     names = sorted(p.name for p in (tmp_path / "out").iterdir())
     assert names == sorted(set(OUTPUTS) - {"scene.png"})
