@@ -83,5 +83,13 @@ def test_a_tip_moment_is_in_the_totals_and_the_capabilitys_bias_by_hand(seed_arm
         )
     np.testing.assert_allclose(env.capacity_min[level], by_hand, rtol=1e-12)
     np.testing.assert_allclose(env.peak[..., 1:], plain.peak[..., 1:], atol=1e-12)
-    fine = envelope(seed_arm, FORCE, GRAVITY, moment_world=(0.0, 0.0, -10.0), theta1_points=360)
+    fine = envelope(  # the peak is level (theta2 = 0) at full reach: both on this grid
+        seed_arm,
+        FORCE,
+        GRAVITY,
+        moment_world=(0.0, 0.0, -10.0),
+        theta1_points=360,
+        theta2_points=3,
+        s3_points=5,
+    )
     assert fine.joint_peaks()[0] == pytest.approx(0.125 * 25.0 + 10.0, rel=1e-4)

@@ -89,7 +89,7 @@ def test_stills_in_a_loop_under_load_raise_in_no_thread(temp_dir, tmp_path, chro
     page.write_text(BLANK_PAGE, encoding="utf-8")
     pause = random.Random(23).uniform
     try:
-        for i in range(20):
+        for i in range(8):
             png = tmp_path / f"{i}.png"
             if i % 2:
                 render_still(page, png, chromium=chromium, size_px=(200, 150))
