@@ -1,6 +1,9 @@
 """The result of an analysis: samples, holding efforts, sizing, and the table of them all.
 
-An :class:`Analysis` is what :func:`rrp_pin.analyze` returns. It checks itself
+An :class:`Analysis` is what :func:`rrp_pin.analyze` returns: the samples, their holding
+efforts, the joint motion that moves the tip along the task (the RRP arm's rates are the
+exact derivatives of its closed-form inverse kinematics, a robot's solve ``J qd = v`` and
+``J qdd + Jdot qd = a``) and the inertial efforts ``M qdd + C qd`` it takes. It checks itself
 (:meth:`Analysis.check`), gives the ``reactions.csv`` table as columns
 (:meth:`Analysis.columns`) or as a pandas DataFrame (:meth:`Analysis.to_dataframe`), and
 shows its case and peaks in Jupyter (Markdown and HTML).
@@ -18,7 +21,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rrp_pin import describe
-from rrp_pin._sample_motion import SampleMotion
 from rrp_pin.case import Case
 from rrp_pin.design.capacity import Capacity, force_capacity
 from rrp_pin.design.limit_warnings import (
@@ -31,8 +33,10 @@ from rrp_pin.design.polytope import ForcePolytope, force_polytopes
 from rrp_pin.design.quasi_static import QuasiStatic, quasi_static
 from rrp_pin.design.sizing import Sizing, size_actuators
 from rrp_pin.errors import MissingExtraError, ResultCheckError
+from rrp_pin.model import kinematics
 from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
+from rrp_pin.motion.joint_rates import joint_accelerations, joint_velocities
 from rrp_pin.motion.task import Task
 
 if TYPE_CHECKING:
@@ -78,7 +82,7 @@ class Peak:
 
 
 @dataclass(frozen=True, eq=False)
-class Analysis(SampleMotion):
+class Analysis:
     """Samples of one case: times, joints, tip points and holding efforts.
 
     Attributes
@@ -170,6 +174,52 @@ class Analysis(SampleMotion):
     def is_rrp(self) -> bool:
         """Whether the analysed arm is the RRP arm (the seed's units and tables apply)."""
         return isinstance(self.arm, Arm)
+
+    @functools.cached_property
+    def tip_jacobians(self) -> Array:
+        """Linear tip Jacobians at the samples, ``LOCAL_WORLD_ALIGNED``, ``(N, 3, n)``."""
+        return self.arm.tip_jacobian(self.q).reshape(len(self.q), 3, -1)
+
+    @functools.cached_property
+    def _tip_motion(self) -> tuple[Array, Array]:
+        """Tip velocity [m/s] and acceleration [m/s^2], world frame, at the samples."""
+        return self.task.velocity_world(self.t_s), self.task.acceleration_world(self.t_s)
+
+    @functools.cached_property
+    def _rates(self) -> tuple[Array, Array]:
+        v, a = self._tip_motion
+        if self.is_rrp:  # the exact derivatives of the closed-form inverse kinematics
+            return kinematics.ik_rates(self.p_m, v, a, self.arm.params.d1)[1:]
+        jacobians = self.tip_jacobians
+        qd = joint_velocities(self.arm, self.q, v, jacobians=jacobians)
+        return qd, joint_accelerations(self.arm, self.q, qd, a, jacobians=jacobians)
+
+    @property
+    def joint_velocity(self) -> Array:
+        """Joint velocities [rad/s or m/s] at the samples, ``J qd = v_tip``, ``(N, n)``.
+
+        The RRP arm's are the exact time derivatives of its closed-form inverse
+        kinematics (:func:`rrp_pin.model.kinematics.ik_rates`).
+        """
+        return self._rates[0]
+
+    @property
+    def joint_acceleration(self) -> Array:
+        """Joint accelerations [rad/s^2 or m/s^2], ``J qdd + Jdot qd = a_tip``, ``(N, n)``.
+
+        Where the tip's acceleration jumps, the side of ``accel_mps2``.
+        """
+        return self._rates[1]
+
+    @functools.cached_property
+    def inertial(self) -> Array:
+        """Efforts that move the arm along the path, ``M qdd + C qd`` [N·m or N]."""
+        return self.arm.inertial_torques(self.q, self.joint_velocity, self.joint_acceleration)
+
+    @property
+    def dynamic(self) -> Array:
+        """What the actuators apply to move the arm with the load: total + inertial."""
+        return self.total + self.inertial
 
     @functools.cached_property
     def quasi_static(self) -> QuasiStatic:
