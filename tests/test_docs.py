@@ -449,6 +449,7 @@ def test_the_readmes_layout_names_every_module_of_the_package():
     assert listed == {p.name for p in package.glob("*.py")} - {"__init__.py"}
     for folder, names in re.findall(r"^      (\w+)/ +(.*?):", block, re.MULTILINE | re.DOTALL):
         modules = {p.stem for p in (package / folder).glob("*.py")} - {"__init__"}
+        modules |= {p.parent.name for p in (package / folder).glob("*/__init__.py")}
         assert set(re.split(r"[,\s]+", names.strip())) == modules, folder
     folders = {p.name for p in package.iterdir() if p.is_dir() and p.name != "__pycache__"}
     assert set(re.findall(r"^      (\w+)/", block, re.MULTILINE)) == folders
@@ -503,7 +504,8 @@ def _default(function: object, parameter: str) -> object:
 def test_the_readmes_limits_are_the_codes():
     from rrp_pin import _validate
     from rrp_pin.model import statics
-    from rrp_pin.outputs import figure_parts, report_tables, scene
+    from rrp_pin.outputs import figure_parts, scene
+    from rrp_pin.outputs.report import tables as report_tables
     from rrp_pin.symbolic.exact import ExactNumbers
 
     near_axis = _default(rrp_pin.analyze, "near_axis_fraction")

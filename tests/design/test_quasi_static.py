@@ -103,7 +103,7 @@ def test_the_ur5_examples_verdict_leaves_out_its_wrist_by_the_tables_own_columns
         "their effort limit: wrist_2_joint"
     )
     # the report's table says why the wrist has no share, and the speed-up is the verdict's
-    from rrp_pin.outputs.report_dynamics import dynamics_section
+    from rrp_pin.outputs.report.dynamics import dynamics_section
 
     lines = dynamics_section(analysis)
     assert "| wrist_2_joint (N·m) | 0.094 | 0.027 | left out: under 1 % of its limit |" in lines

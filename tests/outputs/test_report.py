@@ -162,7 +162,7 @@ def test_a_single_move_has_a_one_row_segment_table(seed_report):
 
 
 def test_a_long_run_shows_its_first_last_switch_and_peak_rows():
-    from rrp_pin.outputs.report_tables import MAX_TABLE_ROWS, shown_rows
+    from rrp_pin.outputs.report.tables import MAX_TABLE_ROWS, shown_rows
 
     analysis = rrp_pin.analyze(rrp_pin.Case(rate_hz=400.0))  # 953 samples
     assert len(analysis.t_s) > MAX_TABLE_ROWS

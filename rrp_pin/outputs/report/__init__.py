@@ -1,10 +1,10 @@
 """``report.md``: the analysis as a report a student can hand in, in the seed's units.
 
 Sections: the case, its segments, the sign convention, the equations (when derived), the
-peak efforts, the figures, the
-3D still, the sizing, the dynamics (the quasi-static verdict, the motors), the table in
-the layout of the seed's appendix A.1 (plus the poses and totals), and for the seed case
-the comparison with the report, cell by cell, pointing to ``docs/seed-errata.md``.
+peak efforts, the figures, the 3D still (here), the sizing, the samples in the layout of
+the seed's appendix A.1 and the comparison with the report, cell by cell, pointing to the
+seed errata (:mod:`~rrp_pin.outputs.report.tables`), and the dynamics and the force
+capability (:mod:`~rrp_pin.outputs.report.dynamics`).
 """
 
 from __future__ import annotations
@@ -18,8 +18,8 @@ from rrp_pin.describe import effort_decimals, effort_symbol, peak_values, round_
 from rrp_pin.model.params import ArmParams
 from rrp_pin.outputs.equations_page import equations_section
 from rrp_pin.outputs.plots import PLOT_FILES
-from rrp_pin.outputs.report_dynamics import capacity_section, dynamics_section
-from rrp_pin.outputs.report_tables import data_section, seed_section, sizing_section
+from rrp_pin.outputs.report.dynamics import capacity_section, dynamics_section
+from rrp_pin.outputs.report.tables import data_section, seed_section, sizing_section
 from rrp_pin.outputs.seed_table import is_seed_case
 from rrp_pin.result import Analysis
 
