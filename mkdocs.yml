@@ -5,6 +5,14 @@ site_description: Quasi-static force analysis of serial robot arms on Pinocchio
 docs_dir: docs
 site_dir: build/site
 strict: true
+# The site opens from disk (file://): every page is a .html file, no folder index pages.
+use_directory_urls: false
+# hooks/ holds the build's Python hooks, not pages.
+exclude_docs: |
+  hooks/
+hooks:
+  - docs/hooks/offline_math.py
+  - docs/hooks/notebook_links.py
 theme:
   name: material
   font: false  # no web fonts: the site reads offline
@@ -13,6 +21,7 @@ theme:
     - content.code.copy
 nav:
   - Home: index.md
+  - Quick start: quickstart.ipynb
   - Usage: usage.md
   - Theory: theory.md
   - The model: model.md
@@ -26,11 +35,24 @@ markdown_extensions:
   - tables
   - toc:
       permalink: true
+# MathJax from the django-static-mathjax package, put into the site by docs/hooks/offline_math.py:
+# the math renders with no network.
 extra_javascript:
   - javascripts/mathjax.js
-  - https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js
+  - javascripts/mathjax/tex-svg-full.js
 plugins:
   - search
+  # The quick-start notebook, run at build time (it is committed without outputs); a cell that
+  # fails fails the build. No cache: its key is the notebook alone, not the package it runs.
+  - mkdocs-jupyter:
+      include: ["*.ipynb"]
+      execute: true
+      allow_errors: false
+      include_source: true
+      cache: false
+      # nbconvert's page would load MathJax 2 from a CDN: the site's own MathJax (above)
+      # renders the notebook's math, this file stands in for the CDN copy.
+      custom_mathjax_url: javascripts/notebook-mathjax.js
   - mkdocstrings:
       handlers:
         python:

@@ -15,7 +15,6 @@ import types
 import xml.dom.minidom
 from pathlib import Path
 
-import nbclient
 import nbformat
 import numpy as np
 import pytest
@@ -129,13 +128,22 @@ def test_the_api_reference_renders_everything_the_package_exports():
     assert missing == []
 
 
-def test_the_docs_site_lists_every_page_and_builds_from_the_docs_folder():
+def _mkdocs_config() -> dict:
     import yaml
 
-    config = yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"))
+    class _Loader(yaml.SafeLoader):  # mkdocs.yml may hold MkDocs' own tags (!ENV, ...)
+        pass
+
+    _Loader.add_multi_constructor("!", lambda loader, suffix, node: None)
+    return yaml.load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"), Loader=_Loader)
+
+
+def test_the_docs_site_lists_every_page_and_builds_from_the_docs_folder():
+    config = _mkdocs_config()
     pages = sorted(next(iter(entry.values())) for entry in config["nav"])
-    assert pages == sorted(p.name for p in DOCS.glob("*.md"))
+    assert pages == sorted(p.name for p in [*DOCS.glob("*.md"), *DOCS.glob("*.ipynb")])
     assert config["strict"] is True
+    assert config["use_directory_urls"] is False  # the built site opens from disk
 
 
 @pytest.mark.parametrize("page", sorted([*DOCS.glob("*.md"), ROOT / "README.md"]), ids=str)
@@ -144,7 +152,8 @@ def test_relative_links_resolve(page):
         assert (page.parent / target).exists(), f"{page.name} links to missing {target}"
 
 
-def test_the_notebook_is_committed_without_outputs_and_runs():
+def test_the_notebook_is_committed_without_outputs_and_runs(site):
+    """The site's build runs the notebook (mkdocs-jupyter; a failing cell fails the build)."""
     path = DOCS / "quickstart.ipynb"
     notebook = nbformat.read(path, as_version=4)
     code = [c for c in notebook.cells if c.cell_type == "code"]
@@ -152,16 +161,169 @@ def test_the_notebook_is_committed_without_outputs_and_runs():
     sources = "".join(c.source for c in code)
     assert "iframe" not in sources
     assert "|---" not in sources
-    nbclient.NotebookClient(
-        notebook, timeout=300, kernel_name="python3", resources={"metadata": {"path": DOCS}}
-    ).execute()
-    outputs = [o for c in code for o in c.outputs]
-    assert not [o for o in outputs if o.output_type == "error"]
-    kinds = {key for o in outputs for key in o.get("data", {})}
-    assert {"text/markdown", "image/png", "text/html"} <= kinds
-    text = "".join(o.get("text", "") for o in outputs)
-    assert "27 samples; T = 2.38 s" in text
-    assert "m3 = 6 kg: peak gravity τ2 3678.8 N·mm" in text
+    page = (site / "quickstart.html").read_text(encoding="utf-8")
+    kinds = set(re.findall(r'data-mime-type="([^"]+)"', page))
+    assert {"text/markdown", "text/html", "text/latex"} <= kinds
+    assert re.search(r'class="jp-RenderedImage[^>]*>\s*<img [^>]*src="data:image/png;base64,', page)
+    assert "27 samples; T = 2.38 s" in page
+    assert "m3 = 6 kg: peak gravity τ2 3678.8 N·mm" in page
+    assert (site / "quickstart.ipynb").read_bytes() == path.read_bytes()  # to download
+
+
+# --- The built site: it opens from disk and loads nothing from the network ----------------
+
+
+@pytest.fixture(scope="session")
+def site(tmp_path_factory) -> Path:
+    """The docs site, built once per session as `make docs` builds it (strict), elsewhere."""
+    import os
+    import subprocess
+
+    out = tmp_path_factory.mktemp("site")
+    mkdocs = Path(sys.executable).with_name("mkdocs")
+    env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
+    subprocess.run(
+        [str(mkdocs), "build", "--strict", "--quiet", "--site-dir", str(out)],
+        cwd=ROOT,
+        env=env,
+        check=True,
+        capture_output=True,
+        timeout=600,
+    )
+    return out
+
+
+class _Refs(__import__("html.parser").parser.HTMLParser):
+    """What an HTML page links to and loads: (tag, attribute, url, rel) and inline scripts."""
+
+    def __init__(self) -> None:
+        super().__init__(convert_charrefs=True)
+        self.refs: list[tuple[str, str, str, str]] = []
+        self.inline_scripts: list[str] = []
+        self._in_script = False
+
+    def handle_starttag(self, tag, attrs):
+        attributes = dict(attrs)
+        for name in ("href", "src", "poster", "data"):
+            if attributes.get(name) is not None:
+                self.refs.append((tag, name, attributes[name], attributes.get("rel") or ""))
+        self._in_script = tag == "script" and "src" not in attributes
+        if self._in_script:
+            self.inline_scripts.append("")
+
+    def handle_endtag(self, tag):
+        if tag == "script":
+            self._in_script = False
+
+    def handle_data(self, data):
+        if self._in_script:
+            self.inline_scripts[-1] += data
+
+
+def _built_pages(site: Path) -> list[Path]:
+    return sorted(site.rglob("*.html"))
+
+
+def _parse(page: Path) -> _Refs:
+    parser = _Refs()
+    parser.feed(page.read_text(encoding="utf-8"))
+    return parser
+
+
+_REMOTE = re.compile(r"^(?:[a-z][a-z0-9+.-]*:)?//", re.IGNORECASE)
+_LOADS = {"script", "img", "iframe", "embed", "source", "video", "audio", "object", "track"}
+
+
+def test_every_page_of_the_site_is_built_as_a_file(site):
+    config = _mkdocs_config()
+    for entry in config["nav"]:
+        source = next(iter(entry.values()))
+        assert (site / Path(source).with_suffix(".html")).is_file(), source
+    assert not [p for p in site.rglob("index.html") if p.parent != site]  # no folder URLs
+
+
+def test_every_internal_link_and_asset_of_the_site_is_a_file_in_it(site):
+    """What each page links to or loads resolves under ``file://`` to a file of the site."""
+    from urllib.parse import unquote, urlsplit
+
+    broken = []
+    # 404.html is for a web server, which serves it for any missing path: its links are
+    # root-absolute on purpose, and no link of the site leads to it.
+    for page in [p for p in _built_pages(site) if p.name != "404.html"]:
+        for tag, _attribute, url, _rel in _parse(page).refs:
+            parts = urlsplit(url)
+            if parts.scheme or url.startswith("//"):  # http(s), mailto, data: not a file
+                continue
+            if not parts.path:  # "#anchor" on the same page
+                continue
+            target = (page.parent / unquote(parts.path)).resolve()
+            if target.is_dir():  # a folder URL opens as a listing from disk, not a page
+                broken.append((page.name, tag, url, "a folder"))
+            elif not target.is_file() or site.resolve() not in target.parents:
+                broken.append((page.name, tag, url, "missing"))
+    assert broken == []
+
+
+_SCRIPT_LOAD = re.compile(  # an inline script that loads a URL: import, fetch, src = ...
+    r"""(?:\bimport\s*\(\s*|\bimport\b[^;]*?\bfrom\s*|\bfetch\s*\(\s*|\bimportScripts\s*\(\s*"""
+    r"""|\.(?:src|href)\s*=\s*)["'`]((?:https?:)?//[^"'`]+)"""
+)
+
+
+def test_no_page_of_the_site_loads_anything_from_the_network(site):
+    """Scripts, stylesheets, images and frames all come from the site folder (or data: URLs).
+
+    Links to other sites (``<a href="https://...">``) are fine: they load nothing. An inline
+    script may name a URL only where it cannot load it: nbconvert's page imports mermaid from
+    a CDN when, and only when, the notebook shows a mermaid diagram (this one shows none).
+    """
+    remote = []
+    for page in _built_pages(site):
+        parsed = _parse(page)
+        for tag, _attribute, url, rel in parsed.refs:
+            loads = tag in _LOADS or (
+                tag == "link"
+                and rel.lower() != "canonical"
+                and not {"prev", "next", "alternate"} & set(rel.split())
+            )
+            if loads and _REMOTE.match(url):
+                remote.append((page.name, tag, url))
+        text = page.read_text(encoding="utf-8")
+        for style in re.findall(r"<style[^>]*>(.*?)</style>", text, flags=re.DOTALL):
+            remote += [
+                (page.name, "style", u) for u in re.findall(r"url\(['\"]?(https?:[^)'\"]+)", style)
+            ]
+            remote += [
+                (page.name, "style", u)
+                for u in re.findall(r"@import\s+['\"](https?:[^'\"]+)", style)
+            ]
+        for script in parsed.inline_scripts:
+            for match in _SCRIPT_LOAD.finditer(script):
+                if "mermaid" in match[1] and not re.search(r'class="[^"]*jp-Mermaid', text):
+                    continue  # nbconvert loads mermaid only for a diagram, and there is none
+                remote.append((page.name, "inline script", match[1]))
+    assert remote == []
+
+
+def test_the_math_renders_offline(site):
+    """The equations page's math is MathJax's to draw, and MathJax comes with the site."""
+    page = site / "equations.html"
+    text = page.read_text(encoding="utf-8")
+    assert len(re.findall(r'<span class="arithmatex">\\\(', text)) > 10
+    assert len(re.findall(r'<div class="arithmatex">\\\[', text)) >= 6
+    scripts = [url for tag, _, url, _ in _parse(page).refs if tag == "script"]
+    assert scripts[-2:] == ["javascripts/mathjax.js", "javascripts/mathjax/tex-svg-full.js"]
+    bundle = (site / scripts[-1]).read_text(encoding="utf-8")
+    assert len(bundle) > 1_000_000
+    assert "MathJax" in bundle
+    assert "SVG" in bundle
+    config = (site / scripts[-2]).read_text(encoding="utf-8")
+    assert "arithmatex" in config  # the pages' math
+    assert "jp-RenderedLatex" in config  # the notebook's
+    # the notebook's page: the same MathJax, not nbconvert's CDN copy
+    notebook = [url for tag, _, url, _ in _parse(site / "quickstart.html").refs if tag == "script"]
+    assert "javascripts/mathjax/tex-svg-full.js" in notebook
+    assert not [u for u in notebook if "mathjax" in u.lower() and _REMOTE.match(u)]
 
 
 # --- The newcomer's path against a real run: the README's lists, numbers and names ---------
@@ -387,14 +549,15 @@ def test_every_repo_path_the_docs_name_exists(page):
 
 
 def test_the_home_page_lists_every_page_of_the_site_in_order():
-    import yaml
-
-    nav = yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"))["nav"]
+    nav = _mkdocs_config()["nav"]
     expected = [(t, f) for entry in nav for t, f in entry.items() if f != "index.md"]
     pages = _section((DOCS / "index.md").read_text(encoding="utf-8"), "Pages")
-    assert re.findall(r"^- \[([^\]]+)\]\((\w[\w-]*\.md)\)", pages, flags=re.MULTILINE) == expected
+    listed_pages = re.findall(
+        r"^- \[([^\]]+)\]\((\w[\w-]*\.(?:md|ipynb))\)", pages, flags=re.MULTILINE
+    )
+    assert listed_pages == expected
     readme = _section(README.read_text(encoding="utf-8"), "Documentation")
-    listed = set(re.findall(r"\]\(docs/([\w-]+\.md)\)", readme))
+    listed = set(re.findall(r"\]\(docs/([\w-]+\.(?:md|ipynb))\)", readme))
     assert listed == {f for _, f in expected}
 
 
