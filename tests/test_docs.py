@@ -8,11 +8,14 @@ import importlib
 import importlib.metadata
 import importlib.util
 import json
+import os
 import re
+import subprocess
 import sys
 import tomllib
 import types
 import xml.dom.minidom
+from html.parser import HTMLParser
 from pathlib import Path
 
 import nbformat
@@ -173,27 +176,55 @@ def test_the_notebook_is_committed_without_outputs_and_runs(site):
 # --- The built site: it opens from disk and loads nothing from the network ----------------
 
 
+def _docs_build_command() -> list[str]:
+    """The arguments of `make docs`' ``mkdocs build`` (the Makefile's docs recipe)."""
+    recipe = re.search(r"^docs:.*\n\t(.*)$", (ROOT / "Makefile").read_text(), re.MULTILINE)[1]
+    return recipe.split("mkdocs build", 1)[1].split()
+
+
+def _mkdocs_build(config: Path, site_dir: Path) -> subprocess.CompletedProcess:
+    mkdocs = Path(sys.executable).with_name("mkdocs")
+    command = [str(mkdocs), "build", *_docs_build_command(), "-f", str(config), "-d", str(site_dir)]
+    env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
+    return subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+
+
 @pytest.fixture(scope="session")
 def site(tmp_path_factory) -> Path:
     """The docs site, built once per session as `make docs` builds it (strict), elsewhere."""
-    import os
-    import subprocess
-
     out = tmp_path_factory.mktemp("site")
-    mkdocs = Path(sys.executable).with_name("mkdocs")
-    env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
-    subprocess.run(
-        [str(mkdocs), "build", "--strict", "--quiet", "--site-dir", str(out)],
-        cwd=ROOT,
-        env=env,
-        check=True,
-        capture_output=True,
-        timeout=600,
-    )
+    build = _mkdocs_build(ROOT / "mkdocs.yml", out)
+    assert build.returncode == 0, build.stdout + build.stderr
     return out
 
 
-class _Refs(__import__("html.parser").parser.HTMLParser):
+def test_make_docs_fails_on_a_broken_link_or_cross_reference(tmp_path):
+    """`make docs`' flags: a warning fails the build (``--quiet`` would hide it from --strict)."""
+    assert "--strict" in _docs_build_command()
+    docs = tmp_path / "docs"
+    docs.mkdir()
+    (docs / "index.md").write_text(
+        "[Case][rrp_pin.Case] is known.\n\n::: rrp_pin.case.seed_case\n", encoding="utf-8"
+    )
+    (docs / "other.md").write_text("# Other\n\n::: rrp_pin.case.Case\n", encoding="utf-8")
+    config = tmp_path / "mkdocs.yml"
+    config.write_text(
+        f"site_name: t\ndocs_dir: {docs}\nnav: [index.md, other.md]\nplugins:\n  - autorefs\n"
+        f"  - mkdocstrings:\n      handlers:\n        python:\n          paths: [{ROOT}]\n",
+        encoding="utf-8",
+    )
+    assert _mkdocs_build(config, tmp_path / "ok").returncode == 0
+    for broken, message in [
+        ("[no such thing][rrp_pin.NoSuchThing]", "Could not find cross-reference target"),
+        ("[no such page](nope.md)", "nope.md"),
+    ]:
+        (docs / "index.md").write_text(broken + "\n", encoding="utf-8")
+        build = _mkdocs_build(config, tmp_path / "broken")
+        assert build.returncode != 0, broken
+        assert message in build.stderr, build.stderr
+
+
+class _Refs(HTMLParser):
     """What an HTML page links to and loads: (tag, attribute, url, rel) and inline scripts."""
 
     def __init__(self) -> None:
