@@ -21,6 +21,7 @@ __all__ = [
     "check_range",
     "is_real_number",
     "restore_shape",
+    "to_float",
 ]
 
 MAX_LENGTH_M = 10.0
@@ -58,6 +59,23 @@ def is_real_number(value: object) -> bool:
     return isinstance(value, numbers.Real) and not isinstance(value, bool | np.bool_)
 
 
+_PAST_FLOATS = "a number below 1.8e308 in size (the largest a float holds)"
+
+
+def to_float(name: str, value: object) -> float:
+    """``float(value)`` of a real number; one past the float range is an error, not a crash.
+
+    Raises
+    ------
+    InvalidValueError
+        If ``value`` is an integer too large for a float (``10**400``).
+    """
+    try:
+        return float(value)  # type: ignore[arg-type]
+    except OverflowError:
+        raise InvalidValueError(name, value, _PAST_FLOATS) from None
+
+
 def as_finite(name: str, value: object) -> float:
     """Return ``value`` as a float if it is a finite real number (booleans are not).
 
@@ -70,9 +88,10 @@ def as_finite(name: str, value: object) -> float:
     """
     if not is_real_number(value):
         raise InvalidValueError(name, value, "a number")
-    if not math.isfinite(value):
+    number = to_float(name, value)
+    if not math.isfinite(number):
         raise InvalidValueError(name, value, "a finite number (no NaN or infinity)")
-    return float(value)
+    return number
 
 
 def as_positive(name: str, value: object) -> float:
@@ -189,6 +208,10 @@ def _as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
         raw = np.asarray(value)
         complex_numbers = np.iscomplexobj(raw)
         array = np.asarray(raw, dtype=float) if not complex_numbers else raw
+    except OverflowError:
+        raise InvalidValueError(
+            name, value, "an array of numbers below 1.8e308 in size (the largest a float holds)"
+        ) from None
     except (TypeError, ValueError):
         raise InvalidValueError(name, value, "an array of real numbers") from None
     if complex_numbers:

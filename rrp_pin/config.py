@@ -15,7 +15,7 @@ import stat
 import tomllib
 from pathlib import Path
 
-from rrp_pin._validate import is_real_number
+from rrp_pin._validate import is_real_number, to_float
 from rrp_pin.case import Case
 from rrp_pin.errors import MAX_VALUE_CHARS, ConfigError, InvalidValueError, abbreviate
 from rrp_pin.model.params import ArmParams
@@ -57,7 +57,7 @@ def _check_type(name: str, spec: KeySpec, value: object) -> object:
     if spec.kind == "number":
         if not _is_number(value):
             raise InvalidValueError(name, value, f"a number in {spec.unit}")
-        return float(value)  # type: ignore[arg-type]
+        return to_float(name, value)
     if spec.kind == "string":
         if not isinstance(value, str):
             raise InvalidValueError(name, value, "a string in quotes")
@@ -67,7 +67,7 @@ def _check_type(name: str, spec: KeySpec, value: object) -> object:
         what = f"numbers in {spec.unit}" if spec.kind == "numbers" else "strings in quotes"
         if not isinstance(value, list) or not all(check(v) for v in value):
             raise InvalidValueError(name, value, f"a list of {what}")
-        return tuple(float(v) if spec.kind == "numbers" else v for v in value)
+        return tuple(to_float(name, v) if spec.kind == "numbers" else v for v in value)
     if spec.kind == "points":
         return _check_points(name, spec, value)
     return _check_vector(name, spec, value)
@@ -102,7 +102,7 @@ def _check_vector(name: str, spec: KeySpec, value: object) -> tuple[float, ...]:
         raise InvalidValueError(name, value, expected, f"it has {len(value)}")
     if not all(_is_number(v) for v in value):
         raise InvalidValueError(name, value, expected, "every element must be a number")
-    return tuple(float(v) for v in value)
+    return tuple(to_float(name, v) for v in value)
 
 
 def _robot_paths(values: dict[str, object], source: str) -> dict[str, object]:
@@ -297,6 +297,14 @@ def load_config(path: str | os.PathLike[str]) -> Case:
     except RecursionError:
         raise ConfigError(
             source, "not valid TOML here: arrays or tables nested too deep", "flatten them"
+        ) from None
+    except ValueError as error:  # e.g. an integer of more digits than Python converts (4300)
+        if "digits" not in str(error):
+            raise ConfigError(source, f"not valid TOML ({error})", "fix the value there") from None
+        raise ConfigError(
+            source,
+            "an integer with thousands of digits",
+            "write numbers below 1.8e308 in size, in SI units",
         ) from None
     return parse_config(data, source)
 

@@ -38,7 +38,10 @@ def abbreviate(value: object, limit: int = MAX_VALUE_CHARS) -> str:
     limit
         The most characters the text may have, ``...`` included.
     """
-    text = " ".join(repr(value).split())
+    try:
+        text = " ".join(repr(value).split())
+    except ValueError:  # an int past Python's digit limit for str (4300 digits)
+        text = f"<an integer of {value.bit_length()} bits>"  # type: ignore[attr-defined]
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 

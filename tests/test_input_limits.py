@@ -525,3 +525,45 @@ def test_the_configs_of_issue_23_exit_2_with_one_line(tmp_path, monkeypatch, tex
     assert len(errors) == 1
     assert errors[0].startswith(f"error: {message}")
     assert not (tmp_path / "out").exists()
+
+
+# --- Integers past the float range -------------------------------------------------------
+
+HUGE = "1" + "0" * 400
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (f"[arm]\nm1 = {HUGE}\n", "error: [arm] m1 = 1000"),
+        (f"[load]\nforce = [{HUGE}, 0, 0]\n", "error: [load] force = 1000"),
+        (f"[profile]\nrate = {HUGE}\n", "error: [profile] rate = 1000"),
+        (f"[path]\nvia = [[{HUGE}, 0, 0]]\n", "error: [path] via[0] = 1000"),
+        ("[profile]\nrate = 1" + "0" * 5000 + "\n", "error: {config}: an integer with thou"),
+    ],
+    ids=["number", "vector", "rate", "point", "past Python's digit limit"],
+)
+def test_an_integer_past_the_float_range_is_one_line(tmp_path, text, message):
+    config = tmp_path / "case.toml"
+    config.write_text(text)
+    status, errors = _refusal(config, tmp_path)
+    assert status == 2
+    (line,) = errors
+    assert line.startswith(message.format(config=config))
+    assert len(line) < 200
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: rrp_pin.build_arm(m1=10**400),
+        lambda: Case(force_world=(0, 0, 10**400)),
+        lambda: rrp_pin.build_arm(m1=10**5000),
+    ],
+    ids=["build_arm", "Case", "past Python's digit limit"],
+)
+def test_an_integer_past_the_float_range_in_python_is_an_invalid_value(call):
+    with pytest.raises(
+        InvalidValueError, match=r"expected (an array of )?(a )?numbers? below 1.8e308"
+    ):
+        call()
