@@ -760,3 +760,26 @@ def test_the_usage_pages_options_are_the_command_lines(capsys):
     assert sorted(documented) == sorted(options)
     synopsis = _section((DOCS / "usage.md").read_text(encoding="utf-8"), "The command")
     assert set(re.findall(r"\[(--[\w-]+)", synopsis)) | {"--list-robots"} == set(documented)
+
+
+_SPHINX_ROLE = re.compile(r":(?:func|class|meth|mod|data|attr|exc|obj|const):(?=`|<code>)")
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="issue 24: the package's docstrings still hold Sphinx roles; once they are converted "
+    "to mkdocstrings' cross-references this passes: remove the marker",
+)
+def test_no_page_of_the_site_shows_a_sphinx_role(site):
+    """Cross-references are mkdocstrings' (``[`Case`][rrp_pin.Case]``), so none shows as text.
+
+    A Sphinx role (``:func:`analyze```) is not MkDocs syntax: it would show raw on the page.
+    """
+    found = {}
+    for page in _built_pages(site):
+        text = page.read_text(encoding="utf-8")
+        text = re.sub(r"<(script|style)\b.*?</\1>", "", text, flags=re.DOTALL)
+        roles = _SPHINX_ROLE.findall(text)
+        if roles:
+            found[page.name] = len(roles)
+    assert found == {}
