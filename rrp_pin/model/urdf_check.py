@@ -7,8 +7,9 @@ files first, naming the link or joint, and returns the tree it checked, read by
 :func:`~rrp_pin.model.native_output.parse_urdf` as urdfdom reads it; Pinocchio is given
 that tree (:func:`~rrp_pin.model.native_output.canonical_text`), so the two read one
 document. Its limits are the module's ``MAX_`` constants: the tree's size and depth, and
-numbers by magnitude; colours lie in [0, 1]; names have no control characters (printable
-ones, however hostile, are valid: the outputs escape them). A refusal for a limit is a
+numbers by magnitude; colours lie in [0, 1]; names have no control, format (bidirectional
+overrides, zero-width) or line- and paragraph-separator characters (visible ones, however
+hostile, are valid: the outputs escape them). A refusal for a limit is a
 :class:`~rrp_pin.errors.ModelLimitError`.
 """
 
@@ -23,6 +24,7 @@ from rrp_pin.errors import ModelBuildError, ModelLimitError
 from rrp_pin.model.native_output import parse_urdf
 
 __all__ = [
+    "INERTIA_ROUNDING",
     "MAX_ANGLE_RAD",
     "MAX_CHAIN_DEPTH",
     "MAX_DRIVEN_JOINTS",
@@ -64,6 +66,11 @@ MAX_MASS_KG = 1e6
 MAX_INERTIA_KGM2 = MAX_MASS_KG * MAX_LENGTH_M**2
 """Largest moment or product of inertia [kg·m²]: the largest mass at the longest distance."""
 
+INERTIA_ROUNDING = (1e-12, 1e-15)
+"""A moment of inertia as negative as ``-(r * max|I| + a)`` [kg·m²], ``(r, a)`` these, is
+round-off of zero and accepted (example-robot-data's icub writes ``-5.42101e-20`` for a
+link with no other inertia); a more negative one is refused."""
+
 MAX_SCALE = 1e3
 """Largest axis component (before it is normalised), mesh scale and mimic multiplier."""
 
@@ -72,8 +79,12 @@ MAX_OTHER = 1e9
 
 _MIN_AXIS = 1e-6  # shorter axes are taken as zero: normalising them loses the direction
 _DRIVEN = ("revolute", "continuous", "prismatic")
-# What urdfdom's std::istringstream reads as a double, and nothing else (no "1_0", "0x1p3").
-_NUMBER = re.compile(r"\s*[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+# What urdfdom's std::istringstream reads as a double, and nothing else (no "1_0", "0x1p3",
+# no "٥" or "５": Python's float() reads any Unicode digit, C++ only ASCII ones). ASCII
+# classes spelled out: in Python, \d and \s also match other scripts' digits and spaces.
+_NUMBER = re.compile(
+    r"[ \t\n\r]*[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?", re.ASCII
+)
 _NAMED = ("name", "link", "joint", "filename")
 
 
@@ -174,9 +185,12 @@ def _check_link(link: ET.Element, source: str) -> None:
             (_numbers(inertia, key, f"{what}: inertia", source, limit) or [0.0])[0]
             for key in ("ixx", "iyy", "izz")
         ]
-        for key in ("ixy", "ixz", "iyz"):
-            _numbers(inertia, key, f"{what}: inertia", source, limit)
-        if min(diagonal) < 0:
+        products = [
+            (_numbers(inertia, key, f"{what}: inertia", source, limit) or [0.0])[0]
+            for key in ("ixy", "ixz", "iyz")
+        ]
+        scale = max(abs(v) for v in diagonal + products)
+        if min(diagonal) < -(INERTIA_ROUNDING[0] * scale + INERTIA_ROUNDING[1]):
             raise ModelBuildError(
                 source, f"link {name} has a negative moment of inertia {diagonal} (kg·m²)"
             )
@@ -216,17 +230,32 @@ def _check_joint(joint: ET.Element, source: str) -> None:
         )
 
 
+# Characters refused in names, by Unicode category: control characters (a newline, an
+# escape), format ones (the bidirectional overrides of "Trojan Source", zero-width ones) and
+# the line and paragraph separators, which str.splitlines() breaks lines at.
+_INVISIBLE = {
+    "Cc": "a control character",
+    "Cf": "a format character",
+    "Zl": "a line separator",
+    "Zp": "a paragraph separator",
+}
+
+
 def _check_names(root: ET.Element, source: str) -> None:
-    """No control character (a newline, an escape) in a name: each message is one line."""
+    """No invisible or line-breaking character in a name: each message is one line."""
     for element in root.iter():
         for key in _NAMED:
             value = element.get(key)
-            if value is not None and any(unicodedata.category(c) == "Cc" for c in value):
-                raise ModelBuildError(
-                    source,
-                    f"<{element.tag}> {key}={value!r} has a control character; names are "
-                    "printable text",
-                )
+            if value is None:
+                continue
+            for c in value:
+                kind = _INVISIBLE.get(unicodedata.category(c))
+                if kind is not None:
+                    raise ModelBuildError(
+                        source,
+                        f"<{element.tag}> {key}={value!r} has the invisible character "
+                        f"U+{ord(c):04X} ({unicodedata.name(c, kind)}); names are visible text",
+                    )
 
 
 def _check_tree(root: ET.Element, source: str) -> None:
@@ -271,12 +300,12 @@ def _check_tree(root: ET.Element, source: str) -> None:
 def check_urdf(text: str, source: str) -> ET.Element:
     """Check a URDF before Pinocchio reads it; return its root element.
 
-    Refuses what :func:`parse_urdf` refuses; control characters in names; trees past
-    :data:`MAX_LINKS`, :data:`MAX_DRIVEN_JOINTS` or :data:`MAX_CHAIN_DEPTH`, links with two
-    parents and loops; numbers urdfdom would read otherwise or not at all, non-finite ones
-    and ones past the module's bounds (in origins, axes, shapes, colours, masses, inertias,
-    limits, mimic rules, dynamics); negative masses, moments of inertia, efforts and
-    velocities, zero joint axes and lower limits above upper ones. Give Pinocchio
+    Refuses what :func:`parse_urdf` refuses; invisible characters in names (Unicode
+    categories Cc, Cf, Zl and Zp); trees past :data:`MAX_LINKS`, :data:`MAX_DRIVEN_JOINTS`
+    or :data:`MAX_CHAIN_DEPTH`, links with two parents and loops; numbers urdfdom would read
+    otherwise or not at all, non-finite ones and ones past the module's bounds (in origins,
+    axes, shapes, colours, masses, inertias, limits, mimic rules, dynamics); negative masses,
+    moments of inertia (beyond round-off: :data:`INERTIA_ROUNDING`), efforts and velocities, zero joint axes and lower limits above upper ones. Give Pinocchio
     :func:`~rrp_pin.model.native_output.canonical_text` of the returned root.
 
     Raises

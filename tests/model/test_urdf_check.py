@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 from independent import ONE_LINK
 
@@ -193,15 +195,15 @@ def test_control_characters_in_names_are_refused(written, name):
     text = GOOD.replace('"arm"', f'"{written}"')
     with pytest.raises(
         rrp_pin.ModelBuildError,
-        match=r"^cannot build a model from arm.urdf: <link> name=.*has a control character; "
-        r"names are printable text$",
+        match=r"^cannot build a model from arm.urdf: <link> name=.* has the invisible character "
+        r"U\+00[0-9A-F]{2} \(a control character\); names are visible text$",
     ) as caught:
         check_urdf(text, "arm.urdf")
     assert repr(name) in str(caught.value)
 
 
 def test_printable_hostile_names_are_valid():
-    name = "<script>alert(1)</script> =cmd|' /C calc'!A0 | ; rm -rf ~ 名字 ‮evil"
+    name = "<script>alert(1)</script> =cmd|' /C calc'!A0 | ; rm -rf ~ 名字 evil ٥ \u00a0"
     escaped = name.replace("&", "&amp;").replace("<", "&lt;").replace("'", "&apos;")
     text = GOOD.replace('"arm"', f'"{escaped}"')
     root = check_urdf(text, "arm.urdf")
@@ -219,3 +221,87 @@ def test_a_loop_does_not_hang_the_summary():
 def test_the_no_limit_of_sdf_converters_is_a_valid_revolute_limit():
     unlimited = GOOD.replace('lower="-3" upper="3"', 'lower="-1e+16" upper="1e+16"')
     check_urdf(unlimited, "arm.urdf")  # as example-robot-data's iris writes them
+
+
+@pytest.mark.parametrize(
+    ("value", "shown"),
+    [
+        ("\u0665", r"'٥'"),  # ARABIC-INDIC DIGIT FIVE: float() reads 5, urdfdom nothing
+        ("\uff15", r"'５'"),  # FULLWIDTH DIGIT FIVE
+        ("2\u0660", r"'2٠'"),
+        ("1e\u0663", r"'1e٣'"),
+        ("\u20092", r"'\u20092'"),  # a thin space before the digit
+    ],
+)
+def test_digits_and_spaces_outside_ascii_are_not_numbers(value, shown):
+    # Python reads them; urdfdom's istringstream does not and drops the whole <inertial>.
+    assert float(value) > 0
+    with pytest.raises(
+        rrp_pin.ModelBuildError,
+        match=r"^cannot build a model from arm.urdf: link arm: mass value="
+        + shown.replace("\\", "\\\\")
+        + r" is not a number$",
+    ):
+        check_urdf(GOOD.replace('<mass value="2"/>', f'<mass value="{value}"/>'), "arm.urdf")
+
+
+def test_ascii_space_before_a_single_number_is_still_read():
+    root = check_urdf(GOOD.replace('<mass value="2"/>', '<mass value=" 2"/>'), "arm.urdf")
+    assert root.find("link[@name='arm']/inertial/mass").get("value") == " 2"
+
+
+@pytest.mark.parametrize(
+    ("character", "point"),
+    [
+        ("\u2028", "U+2028"),  # LINE SEPARATOR: a line break to str.splitlines()
+        ("\u2029", "U+2029"),  # PARAGRAPH SEPARATOR
+        ("\u202e", "U+202E"),  # RIGHT-TO-LEFT OVERRIDE ("Trojan Source")
+        ("\u2066", "U+2066"),  # LEFT-TO-RIGHT ISOLATE
+        ("\u200b", "U+200B"),  # ZERO WIDTH SPACE
+        ("\ufeff", "U+FEFF"),  # ZERO WIDTH NO-BREAK SPACE
+        ("\x85", "U+0085"),  # NEXT LINE, a control character
+        ("&#10;", "U+000A"),
+    ],
+)
+def test_invisible_and_line_breaking_characters_in_names_are_refused(character, point):
+    text = GOOD.replace('"arm"', f'"ar{character}m"')
+    with pytest.raises(
+        rrp_pin.ModelBuildError,
+        match=r"^cannot build a model from arm.urdf: <link> name=.* has the invisible "
+        rf"character {re.escape(point)} \([A-Za-z -]+\); names are visible text$",
+    ) as caught:
+        check_urdf(text, "arm.urdf")
+    assert len(str(caught.value).splitlines()) == 1
+
+
+@pytest.mark.parametrize(
+    ("moments", "refused"),
+    [
+        ("-5.42101e-20 -5.42101e-20 0", False),  # icub's: round-off of a zero inertia
+        ("1 1 -1e-13", False),  # 1e-13 of the largest moment
+        ("1 1 -1e-11", True),
+        ("0 0 -2e-15", True),
+        ("1e-3 1e-3 -1e-9", True),
+    ],
+)
+def test_only_a_moment_of_inertia_negative_beyond_round_off_is_refused(moments, refused):
+    ixx, iyy, izz = moments.split()
+    text = GOOD.replace(
+        'ixx="1e-3" ixy="0" ixz="0" iyy="1e-3" iyz="0" izz="1e-3"',
+        f'ixx="{ixx}" ixy="0" ixz="0" iyy="{iyy}" iyz="0" izz="{izz}"',
+    )
+    if not refused:
+        check_urdf(text, "arm.urdf")
+        return
+    with pytest.raises(
+        rrp_pin.ModelBuildError,
+        match=r"^cannot build a model from arm.urdf: link arm has a negative moment of inertia "
+        r"\[.*\] \(kg·m²\)$",
+    ):
+        check_urdf(text, "arm.urdf")
+
+
+@pytest.mark.parametrize("name", ["icub", "icub_reduced"])
+def test_icub_with_round_off_in_an_inertia_loads(name):
+    robot = load_robot(RobotSpec(example_robot_data=name))
+    assert robot.model.nv >= 29
