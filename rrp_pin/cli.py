@@ -9,19 +9,17 @@ folder is replaced as a whole, under a lock (:func:`rrp_pin.outputs.files.staged
 from __future__ import annotations
 
 import argparse
-import contextlib
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from rrp_pin.errors import RenderError, ResultCheckError, RRPError
+from rrp_pin.errors import ResultCheckError, RRPError
 from rrp_pin.outputs.files import InterruptedAfterWriting, check_output_path
 from rrp_pin.stopwatch import Stopwatch
 
 if TYPE_CHECKING:
     from rrp_pin.case import Case
-    from rrp_pin.outputs.viewer_tab import Browser
 
 __all__ = ["EXIT_BAD_INPUT", "EXIT_INTERNAL", "main"]
 
@@ -90,10 +88,7 @@ def _parser(prog: str) -> argparse.ArgumentParser:
 
 
 def _import_heavy_modules() -> None:
-    """Import Pinocchio and meshcat in one timed stage.
-
-    matplotlib is left to the process that draws the figures (forked in the plots stage).
-    """
+    """Import Pinocchio and meshcat in one timed stage (matplotlib comes with the outputs)."""
     import meshcat  # noqa: F401
     import pinocchio  # noqa: F401
 
@@ -103,41 +98,30 @@ def _import_heavy_modules() -> None:
 
 
 def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
-    from rrp_pin.outputs.browser import launch_browser
-
     if args.list_robots:
         from rrp_pin.model.robot_source import catalog_lines
 
         print("\n".join(catalog_lines()))
         return 0
     check_output_path(args.out)  # what it holds is checked once the results are ready
-    with contextlib.ExitStack() as stack:
-        browser = None
-        if not args.no_still:  # Chromium starts first, while NumPy, the case, model... load
-            with contextlib.suppress(RenderError):  # write_artifacts says why, in one note
-                browser = stack.enter_context(contextlib.closing(launch_browser(warm=False)))
-        from rrp_pin.case import seed_case
-        from rrp_pin.config import load_config
-        from rrp_pin.design.envelope import not_for_robots
-        from rrp_pin.model.params import ArmParams
+    from rrp_pin.case import seed_case
+    from rrp_pin.config import load_config
+    from rrp_pin.design.envelope import not_for_robots
+    from rrp_pin.model.params import ArmParams
 
-        case = load_config(args.config) if args.config is not None else seed_case()
-        if args.envelope and not isinstance(case.arm, ArmParams):
-            raise not_for_robots(case.arm.name)
-        return _analyse_and_write(args, case, browser, clock)
+    case = load_config(args.config) if args.config is not None else seed_case()
+    if args.envelope and not isinstance(case.arm, ArmParams):
+        raise not_for_robots(case.arm.name)
+    return _analyse_and_write(args, case, clock)
 
 
-def _analyse_and_write(
-    args: argparse.Namespace, case: Case, browser: Browser | None, clock: Stopwatch
-) -> int:
-    """The run once the case is read and Chromium is starting (on the other core)."""
+def _analyse_and_write(args: argparse.Namespace, case: Case, clock: Stopwatch) -> int:
+    """The run once the case is read."""
     from rrp_pin.model.params import ArmParams
 
     out: Path = args.out
     with clock.stage("imports"):
         _import_heavy_modules()
-        if browser is not None:
-            browser.open_viewer()
         from rrp_pin.analysis import analyze
         from rrp_pin.describe import summary
         from rrp_pin.model.arm import build_arm
@@ -160,7 +144,6 @@ def _analyse_and_write(
         still=not args.no_still,
         with_envelope=args.envelope,
         with_equations=args.equations,
-        browser=browser,
         stopwatch=clock,
     )
     args.written = True  # from here on, an interrupted run has written its results

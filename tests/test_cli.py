@@ -105,8 +105,8 @@ def test_seed_run_writes_the_contract_outputs_and_summary(tmp_path, chromium):
         "imports",
         "model",
         "analysis",
-        "plots",
         "snapshot",
+        "plots",
         "equations",
         "writing",
         "total",
@@ -423,31 +423,6 @@ def test_internal_errors_exit_1_with_one_line_and_debug_shows_the_traceback(
     )
     with pytest.raises(OSError, match="disk full"):
         cli.main(["--debug", "--no-still"])
-
-
-def test_a_bad_config_stops_the_chromium_started_before_it_was_read(tmp_path, monkeypatch, capsys):
-    """Chromium starts before the config is read (it needs the time): a bad one stops it."""
-    from rrp_pin import cli
-
-    started = []
-
-    class FakeBrowser:
-        def __init__(self) -> None:
-            self.closed = False
-            started.append(self)
-
-        def close(self) -> None:
-            self.closed = True
-
-    monkeypatch.setattr(
-        "rrp_pin.outputs.browser.launch_browser", lambda **_: FakeBrowser(), raising=True
-    )
-    config = tmp_path / "bad.toml"
-    config.write_text("[path]\nstart = [0.1, 0.0]\n")
-    assert cli.main(["--config", str(config), "--out", str(tmp_path / "out")]) == 2
-    assert capsys.readouterr().err.startswith("error: ")
-    assert [browser.closed for browser in started] == [True]
-    assert not (tmp_path / "out").exists()
 
 
 def test_a_path_near_the_theta1_axis_warns_in_one_line_and_runs(tmp_path):

@@ -20,13 +20,11 @@ from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
 from rrp_pin.outputs.envelope_map import ENVELOPE_FILES, envelope_figure, write_envelope_csv
 from rrp_pin.outputs.equations_page import EQUATIONS_MD, equations_markdown
-from rrp_pin.outputs.figure_job import start_figures
 from rrp_pin.outputs.files import staged_output, write_reactions_csv
-from rrp_pin.outputs.plots import PLOT_FILES
+from rrp_pin.outputs.plots import PLOT_FILES, write_figures
 from rrp_pin.outputs.report import ReportFiles, report_markdown
 from rrp_pin.outputs.seed_table import SEED_ERRATA_MD, errata_text, is_seed_case
 from rrp_pin.outputs.summary import SUMMARY_JSON, summary_json
-from rrp_pin.outputs.viewer_tab import Browser
 from rrp_pin.result import Analysis
 from rrp_pin.stopwatch import Stopwatch
 from rrp_pin.symbolic.text import EquationsText
@@ -93,7 +91,6 @@ def write_artifacts(
     still: bool = True,
     with_envelope: bool = False,
     with_equations: bool = False,
-    browser: Browser | None = None,
     stopwatch: Stopwatch | None = None,
 ) -> Written:
     """Write every output of ``analysis`` into ``out_dir``, all or nothing.
@@ -116,9 +113,6 @@ def write_artifacts(
     with_equations
         Whether to write ``equations.md``, the holding efforts derived symbolically
         (:func:`rrp_pin.equations`). The RRP arm's report shows them in any case.
-    browser
-        A Chromium started early (:func:`rrp_pin.outputs.browser.launch_browser`) for the
-        still, left running; one is started for the still when omitted.
     stopwatch
         Adds the wall time of the stages (analysis, snapshot, plots, writing) to it.
 
@@ -147,9 +141,6 @@ def write_artifacts(
         analysis.sizing.check()
     known = {*names, *_OTHER_FILES}  # in an earlier run's folder, whether listed or not
     with staged_output(out_dir, known=known) as staging, contextlib.ExitStack() as jobs:
-        with clock.stage("plots"):  # drawn on one core while the rest goes on
-            figures = start_figures(analysis, staging)
-            jobs.callback(figures.cancel)
         with clock.stage("snapshot"):
             files = ReportFiles(
                 errata=SEED_ERRATA_MD, equations_md=EQUATIONS_MD if with_equations else None
@@ -166,19 +157,16 @@ def write_artifacts(
                 files = replace(files, scene_png=None, scene_note=str(error))
                 still = False
             if still:
-                try:  # Chromium renders while the figures are drawn and the files written
+                try:  # Chromium renders on the other core while the figures are drawn here
                     still_job = jobs.enter_context(
-                        start_still(
-                            staging / "scene.html",
-                            staging / SCENE_PNG,
-                            time_s=0.0,
-                            browser=browser,
-                        )
+                        start_still(staging / "scene.html", staging / SCENE_PNG, time_s=0.0)
                     )
                 except RenderError as error:
                     files = _without_still(files, notes, error)
             elif files.scene_png is not None:
                 files = replace(files, scene_png=None, scene_note="not asked for")
+        with clock.stage("plots"):
+            write_figures(analysis, staging)
         eqs = None
         if with_equations or isinstance(arm, Arm):
             with clock.stage("equations"):
@@ -204,8 +192,6 @@ def write_artifacts(
                 )
                 write_envelope_csv(env, staging / ENVELOPE_FILES[1])
                 names += ENVELOPE_FILES
-        with clock.stage("plots"):
-            figures.wait()
         with clock.stage("snapshot"):
             if still_job is not None:
                 try:

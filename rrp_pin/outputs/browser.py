@@ -1,39 +1,50 @@
-"""Stills of a meshcat snapshot, rendered by headless Chromium with software WebGL.
+"""Stills of a meshcat snapshot: one headless Chromium subprocess (``--screenshot``) a still.
 
 Chromium is looked up as ``$RRP_PIN_CHROMIUM``, then ``chromium-headless-shell``,
 ``chromium``, ``chromium-browser``, ``google-chrome`` on ``PATH``
-(:func:`~rrp_pin.outputs.chromium.find_chromium`). The headless shell
-(Debian's ``chromium-headless-shell``) draws the same pixels and starts on a sixth of
-the full browser's CPU time (0.25 s against 1.6 s here), which on two cores is time
-the figures get. It runs with no network (every host name fails to resolve),
-no GPU (SwiftShader WebGL) and a fresh profile, so a still depends on the file alone. It
-is driven over its DevTools pipe (:mod:`rrp_pin.outputs.devtools`): :func:`launch_browser`
-starts it early, so that it is up by the time the scene is written; a still is taken once
-the page says its animation is paused at the wanted time and two frames are drawn. The
-pages and the profile live in the browser's work folder, which nothing outlives
-(:mod:`rrp_pin.outputs.chromium`).
+(:func:`~rrp_pin.outputs.chromium.find_chromium`). The headless shell (Debian's
+``chromium-headless-shell``) draws the same pixels and starts on a sixth of the full
+browser's CPU time. It runs with no network (every host name fails to resolve), no GPU
+(SwiftShader WebGL) and a fresh profile, so a still depends on the file alone.
+
+meshcat's snapshot decodes its drawing commands with ``fetch`` of data URLs, so they land
+one by one, after the page has loaded, and a screenshot taken at the load would miss
+them. The page Chromium is shown is the snapshot rewritten (:func:`synchronous_page`): the
+commands are decoded and handed to the viewer in order while the page loads, then the
+animation is paused at the still's time and the control panel hidden, all before the load
+event at which ``--screenshot`` draws the picture.
+
+:func:`start_still` starts Chromium and returns at once, so that it renders on the other
+core while the caller draws the figures; :meth:`StillJob.wait` collects the picture. The
+page, the profile, Chromium's own ``TMPDIR`` and the picture live in a work folder that
+nothing outlives (:mod:`rrp_pin.outputs.chromium`).
 """
 
 from __future__ import annotations
 
-import base64
-import threading
-import uuid
+import contextlib
+import os
+import re
+import select
+import shutil
+import signal
+import subprocess
 from pathlib import Path
 
 from rrp_pin.errors import RenderError
-from rrp_pin.outputs.chromium import CHROMIUM_ENV, find_chromium, require_chromium
-from rrp_pin.outputs.devtools import Devtools
-from rrp_pin.outputs.viewer_tab import Browser, commands_of, open_tab, synchronous_page
+from rrp_pin.outputs.chromium import CHROMIUM_ENV, find_chromium, keeper_command, require_chromium
+from rrp_pin.outputs.chromium import work_folder as _work_folder
 
 __all__ = [
     "CHROMIUM_ENV",
-    "Browser",
+    "DECODE_JS",
     "StillJob",
+    "commands_of",
     "find_chromium",
-    "launch_browser",
     "render_still",
     "start_still",
+    "still_page",
+    "synchronous_page",
 ]
 
 _FLAGS = (
@@ -50,112 +61,157 @@ _FLAGS = (
     "--hide-scrollbars",
     "--host-resolver-rules=MAP * ~NOTFOUND",
 )
-_READY = "rrp-pin still ready"
-# Waits for meshcat to have loaded the animation, stops it at the wanted time, hides the
-# control panel and says so on the console; the screenshot follows two frames later.
-_STILL_JS = """
-(function still(tries) {{
+_GRACE_S = 5.0
+_VIEWER = 'var viewer = new MeshCat.Viewer(document.getElementById("meshcat-pane"));'
+# Runs after the drawing commands, as the page loads: the animation stopped at the wanted
+# time, the control panel hidden; the screenshot is drawn at the load event that follows.
+_STILL_JS = """(function () {{
   var animator = viewer.animator;
-  if (animator.duration > 0 || tries <= 0) {{
-    animator.pause();
-    animator.seek({time_s!r});
-    viewer.gui.domElement.style.display = "none";
-    console.log({ready!r});
-    return;
-  }}
-  setTimeout(function () {{ still(tries - 1); }}, 20);
-}})(100);
+  animator.pause();
+  animator.seek({time_s!r});
+  viewer.gui.domElement.style.display = "none";
+}})();
 """
-_TWO_FRAMES = "new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))"
+
+DECODE_JS = """var rrpBytes = Uint8Array.fromBase64 ? (s) => Uint8Array.fromBase64(s) : (s) => {
+  const text = atob(s), bytes = new Uint8Array(text.length);
+  for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i);
+  return bytes;
+};
+"""
+"""JavaScript that defines ``rrpBytes(base64)``: the bytes, by the browser's own decoder
+where it has one (a robot's meshes decode in 2 ms instead of 190 ms by a callback per
+byte), else by a plain loop."""
 
 
-def launch_browser(
-    chromium: Path | None = None, *, size_px: tuple[int, int] = (1000, 750), warm: bool = True
-) -> Browser:
-    """Start headless Chromium in the background, for :func:`start_still`.
+def _commands_span(page: str) -> tuple[int, int] | None:
+    """Where the drawing commands of a meshcat snapshot are: after the viewer is made."""
+    start = page.find(_VIEWER)
+    end = page.find("</script>", start) if start >= 0 else -1
+    return (start + len(_VIEWER), end) if end >= 0 else None
 
-    Parameters
-    ----------
-    chromium
-        The executable; :func:`find_chromium` when omitted.
-    size_px
-        The size of the stills to come [px].
-    warm
-        Open a tab with meshcat's viewer loaded, for the first still of that size.
+
+def commands_of(page: str) -> str | None:
+    """The drawing commands of a meshcat snapshot, as JavaScript that runs them in order.
+
+    Each command is decoded (:data:`DECODE_JS`) and handed to the viewer at once, in the
+    page's order. None if the page is not laid out as meshcat writes its snapshots; ``""``
+    if it has no commands.
+    """
+    span = _commands_span(page)
+    if span is None:
+        return None
+    blobs = re.findall(
+        r"data:application/octet-binary;base64,([A-Za-z0-9+/=]+)", page[slice(*span)]
+    )
+    if not blobs:
+        return ""
+    calls = (f'viewer.handle_command_bytearray(rrpBytes("{blob}"));\n' for blob in blobs)
+    return DECODE_JS + "".join(calls)
+
+
+def synchronous_page(page: str) -> str:
+    """``page`` with its drawing commands run in order as the page loads (see above)."""
+    span = _commands_span(page)
+    if span is None:
+        return page
+    start, end = span
+    return page[:start] + "\n" + (commands_of(page) or "") + page[end:]
+
+
+def still_page(page: str, time_s: float = 0.0) -> str:
+    """The page Chromium screenshots: ``page`` drawn as it loads, paused at ``time_s`` [s].
 
     Raises
     ------
     RenderError
-        If there is no Chromium or it does not start.
+        If ``page`` has no ``</body>``.
     """
-    return Browser(Devtools(chromium or require_chromium(), _FLAGS), size_px, warm=warm)
+    if "</body>" not in page:
+        raise RenderError("the page to render is not an HTML page with a body")
+    still = "<script>" + _STILL_JS.format(time_s=float(time_s)) + "</script>"
+    return synchronous_page(page).replace("</body>", still + "</body>", 1)
 
 
 class StillJob:
-    """A still being rendered in the background; :meth:`wait` for the picture.
+    """A still being rendered by a Chromium subprocess; :meth:`wait` for the picture.
 
     Made by :func:`start_still`. Use it as a context manager (or call :meth:`close`) so
-    that a browser it started is stopped and its files removed even if the caller fails.
-    Its page is written into the browser's work folder.
+    that Chromium is stopped and its work folder removed even if the caller fails.
+
+    Chromium runs under a small ``sh`` (:func:`~rrp_pin.outputs.chromium.keeper_command`)
+    that reports Chromium's exit status on its stdout, then waits for this process to
+    let go (close the pipe it reads) before it removes the work folder; if this process
+    dies, the pipe closes, the ``sh`` stops Chromium and removes the folder.
+
+    Parameters
+    ----------
+    page
+        The page to show, as :func:`still_page` made it.
+    png_path
+        Where the picture goes once :meth:`wait` returns.
+    size_px
+        Width and height of the picture [px].
+    chromium
+        The executable.
+
+    Raises
+    ------
+    RenderError
+        If Chromium is not an executable file, the work folder cannot be made or written,
+        or Chromium cannot be started.
     """
 
-    def __init__(
-        self,
-        browser: Browser,
-        page: str,
-        time_s: float,
-        png_path: Path,
-        size_px: tuple[int, int],
-        *,
-        owns_browser: bool,
-    ) -> None:
-        self._browser = browser
-        self._owns_browser = owns_browser
+    def __init__(self, page: str, png_path: Path, size_px: tuple[int, int], chromium: Path) -> None:
+        self.chromium = Path(chromium)
         self._png_path = Path(png_path)
-        self._still_js = _STILL_JS.format(time_s=float(time_s), ready=_READY)
-        self._commands = commands_of(page)
-        self._page = browser.devtools.work / f"still-{uuid.uuid4().hex}.html"
-        still = "<script>" + self._still_js + "</script>"
-        page = synchronous_page(page, self._commands).replace("</body>", still + "</body>", 1)
+        self._process: subprocess.Popen[bytes] | None = None
+        self._hold: int | None = None
+        if not (os.path.isfile(chromium) and os.access(chromium, os.X_OK)):
+            raise RenderError(f"{chromium} did not run: it is not an executable file")
         try:
-            self._page.write_text(page, encoding="utf-8")
+            self.work = _work_folder()
         except OSError as error:
-            self.close()
-            raise RenderError(f"cannot write the page for the still: {error}") from None
-        self._size_px = size_px
-        self._picture: bytes | None = None
-        self._error: RenderError | None = None
-        self._thread: threading.Thread | None = threading.Thread(
-            target=self._render, name="rrp-pin-still", daemon=True
-        )
-        self._thread.start()
-
-    def _render(self) -> None:
-        devtools = self._browser.devtools
+            raise RenderError(f"no work folder for {chromium}: {error}") from None
         try:
-            tab = self._browser.take_tab(self._size_px) if self._commands is not None else None
-            if tab is None:
-                tab = open_tab(devtools, self._page.as_uri(), self._size_px, load=False)
-            else:  # the viewer is loaded: draw the scene into it
-                script = self._commands + self._still_js
-                devtools.call("Runtime.evaluate", {"expression": script}, tab[1])
-            target, session = tab
-            devtools.wait_event(
-                lambda e: (
-                    e.get("sessionId") == session
-                    and e.get("method") == "Runtime.consoleAPICalled"
-                    and e.get("params", {}).get("args", [])[:1]
-                    == [{"type": "string", "value": _READY}]
-                )
+            self._start(page, size_px)
+        except BaseException:
+            self.close()
+            raise
+
+    def _start(self, page: str, size_px: tuple[int, int]) -> None:
+        html, self._picture = self.work / "still.html", self.work / "still.png"
+        self._errors = self.work / "stderr.txt"
+        try:
+            (self.work / "tmp").mkdir()
+            html.write_text(page, encoding="utf-8")
+            errors = self._errors.open("wb")
+        except OSError as error:
+            raise RenderError(f"cannot write the page for the still: {error}") from None
+        width, height = size_px
+        command = [
+            str(self.chromium),
+            *_FLAGS,
+            f"--user-data-dir={self.work / 'profile'}",
+            f"--window-size={width},{height}",
+            f"--screenshot={self._picture}",
+            html.as_uri(),
+        ]
+        hold_read, self._hold = os.pipe()
+        try:
+            self._process = subprocess.Popen(
+                keeper_command(self.work, command),
+                stdin=hold_read,
+                stdout=subprocess.PIPE,
+                stderr=errors,
+                env={**os.environ, "TMPDIR": str(self.work / "tmp")},
+                start_new_session=True,  # Ctrl-C is this process's to handle (see close)
             )
-            devtools.call(
-                "Runtime.evaluate", {"expression": _TWO_FRAMES, "awaitPromise": True}, session
-            )
-            shot = devtools.call("Page.captureScreenshot", {"format": "png"}, session)
-            self._picture = base64.b64decode(shot["data"])
-            devtools.call("Target.closeTarget", {"targetId": target})
-        except RenderError as error:
-            self._error = error
+        except OSError as error:
+            raise RenderError(f"{self.chromium} did not run: {error}") from None
+        finally:
+            os.close(hold_read)
+            errors.close()
 
     def wait(self, timeout_s: float = 120.0) -> None:
         """Wait for the picture and write it to its place.
@@ -165,29 +221,57 @@ class StillJob:
         RenderError
             If Chromium fails, takes longer than ``timeout_s`` [s] or makes no picture.
         """
-        if self._thread is None:
+        if self._process is None:
             raise RenderError("the still was already collected or cancelled")
-        self._thread.join(timeout_s)
-        if self._thread.is_alive():
-            self.close()
-            raise RenderError(f"{self._browser.chromium} took over {timeout_s:g} s")
-        self._thread = None
         try:
-            if self._error is not None:
-                raise self._error
-            if not self._picture:
-                raise RenderError(f"{self._browser.chromium} made no picture")
-            self._png_path.write_bytes(self._picture)
+            status = self._status(self._process, timeout_s)
+            if status != "0":
+                raise RenderError(
+                    f"{self.chromium} exited {status} without a picture: {self._last_message()}"
+                )
+            try:
+                picture = self._picture.read_bytes()
+            except OSError:
+                picture = b""
+            if not picture:
+                raise RenderError(f"{self.chromium} made no picture: {self._last_message()}")
+            self._png_path.write_bytes(picture)
         finally:
             self.close()
 
+    def _status(self, process: subprocess.Popen[bytes], timeout_s: float) -> str:
+        """Chromium's exit status, as the ``sh`` reports it once Chromium has ended."""
+        out = process.stdout
+        assert out is not None
+        if not select.select([out], [], [], timeout_s)[0]:
+            raise RenderError(f"{self.chromium} took over {timeout_s:g} s")
+        return out.readline().decode("ascii", "replace").strip() or "(killed)"
+
+    def _last_message(self) -> str:
+        try:
+            lines = self._errors.read_text(encoding="utf-8", errors="replace").splitlines()
+        except OSError as error:
+            return f"its messages cannot be read ({error.strerror})"
+        lines = [line for line in lines if line.strip()]
+        return lines[-1].strip() if lines else "no message"
+
     def close(self) -> None:
-        """Stop a browser this job started, and remove the job's page."""
-        if self._owns_browser:
-            self._browser.close()
-            self._owns_browser = False
-        self._thread = None
-        self._page.unlink(missing_ok=True)
+        """Stop Chromium if it still runs, and remove the work folder. Again: nothing."""
+        process, self._process = self._process, None
+        if self._hold is not None:
+            os.close(self._hold)  # the sh removes the folder and ends
+            self._hold = None
+        if process is not None:
+            try:
+                process.wait(_GRACE_S)
+            except subprocess.TimeoutExpired:  # Chromium still runs: the whole group goes
+                with contextlib.suppress(ProcessLookupError, PermissionError):
+                    os.killpg(process.pid, signal.SIGKILL)
+                process.wait()
+            if process.stdout is not None:
+                process.stdout.close()
+        if hasattr(self, "work"):
+            shutil.rmtree(self.work, ignore_errors=True)
 
     def __enter__(self) -> StillJob:
         return self
@@ -202,7 +286,6 @@ def start_still(
     *,
     time_s: float = 0.0,
     size_px: tuple[int, int] = (1000, 750),
-    browser: Browser | None = None,
     chromium: Path | None = None,
 ) -> StillJob:
     """Start rendering the meshcat page ``html_path`` at animation time ``time_s``.
@@ -217,25 +300,19 @@ def start_still(
         Animation time [s] of the still; the animation is paused there.
     size_px
         Width and height of the picture [px].
-    browser
-        A browser from :func:`launch_browser`, left running; a new one (stopped with the
-        job) when omitted.
     chromium
-        The executable of a new browser; :func:`find_chromium` when omitted.
+        The executable; :func:`find_chromium` when omitted.
 
     Raises
     ------
     RenderError
         If there is no Chromium, the file is not a page, or Chromium does not start.
     """
-    owns = browser is None
-    if owns:
-        chromium = chromium or require_chromium()
+    chromium = chromium or require_chromium()
     page = Path(html_path).read_text(encoding="utf-8")
     if "</body>" not in page:
         raise RenderError(f"{html_path} is not an HTML page with a body")
-    browser = browser or launch_browser(chromium, size_px=size_px, warm=False)
-    return StillJob(browser, page, time_s, png_path, size_px, owns_browser=owns)
+    return StillJob(still_page(page, time_s), png_path, size_px, chromium)
 
 
 def render_still(
@@ -254,7 +331,7 @@ def render_still(
     timeout_s
         Wall time [s] after which the render fails.
     **options
-        ``time_s``, ``size_px``, ``browser``, ``chromium`` of :func:`start_still`.
+        ``time_s``, ``size_px``, ``chromium`` of :func:`start_still`.
 
     Raises
     ------

@@ -1,13 +1,13 @@
-"""Which Chromium runs the stills, and the work folder it runs in, which nothing outlives.
+"""Which Chromium renders the stills, and the work folder it runs in, which nothing outlives.
 
-Each browser has one work folder, ``$TMPDIR/rrp-pin-<pid>-*`` (``<pid>`` that of the
-process that started it), which holds its profile, the pages it is shown and Chromium's
-own ``TMPDIR``. :meth:`rrp_pin.outputs.devtools.Devtools.close` asks Chromium to close,
-so that it cleans up. Chromium is started by a small ``sh`` (:func:`keeper_command`)
-that removes the folder once Chromium has ended, and outlives this process: when this
-process dies (SIGTERM, ``kill -9``), the pipe closes, Chromium exits, and the ``sh``
-removes the folder. Folders left when even that could not run (the ``sh`` killed too, a
-power cut) are removed when the next browser starts (:func:`remove_stale_folders`).
+Each still has one work folder, ``$TMPDIR/rrp-pin-<pid>-*`` (``<pid>`` that of the
+process that started it), which holds the page, Chromium's profile, its own ``TMPDIR``
+and the picture. Chromium is started by a small ``sh`` (:func:`keeper_command`) that
+outlives this process: it reports Chromium's exit status, waits until this process lets
+go of the pipe it reads, and removes the folder. When this process dies (SIGTERM,
+``kill -9``) that pipe closes: the ``sh`` stops Chromium and removes the folder. Folders
+left when even that could not run (the ``sh`` killed too, a power cut) are removed when
+the next still starts (:func:`remove_stale_folders`).
 """
 
 from __future__ import annotations
@@ -90,29 +90,39 @@ FOLDER_PREFIX = "rrp-pin-"
 """Start of the name of every work folder this package makes in the temp folder."""
 
 _FOLDER = re.compile(rf"{FOLDER_PREFIX}([1-9][0-9]{{0,9}})-[A-Za-z0-9_]+")
-# Puts the pipe on Chromium's fds 3 and 4 (given as this sh's stdin and stdout), keeps no
-# copy of them (so that Chromium and the reader see the pipe close), waits for Chromium,
-# removes the work folder (again a second later if a helper process of Chromium was still
-# writing into it) and exits with Chromium's status. Chromium ends when it is closed, when
-# the pipe closes (the process that started it died) or when it crashes: in every case
-# the folder has served.
+# stdin: a pipe this process holds open while it needs the folder. Chromium runs in the
+# background in a process group of its own (``setsid``: Debian's chromium is a shell
+# script that starts the browser as its child, and the browser starts helpers); a watcher
+# kills that group if the pipe closes first (this process died, or cancelled the still).
+# Once Chromium has ended, its exit status goes to stdout; then the sh waits for the pipe
+# to close (the picture is taken), removes the folder (again a second later if a helper
+# of Chromium was still writing into it) and exits with Chromium's status.
 _KEEPER = """work=$1
 shift
-exec 3<&0 4>&1 </dev/null >/dev/null
-"$@" &
-exec 3<&- 4>&-
-wait $!
+if command -v setsid >/dev/null 2>&1; then set -- setsid "$@"; fi
+"$@" </dev/null >/dev/null &
+chromium=$!
+trap '' PIPE
+exec 5<&0
+{ cat <&5 >/dev/null; kill -KILL -"$chromium" 2>/dev/null || kill -KILL "$chromium"; } &
+watcher=$!
+exec 5<&-
+wait "$chromium"
 status=$?
+kill -KILL "$watcher" 2>/dev/null
+echo "$status"
+cat >/dev/null
 rm -rf -- "$work" 2>/dev/null || { sleep 1; rm -rf -- "$work"; }
-exit $status
+exit "$status"
 """
 
 
 def keeper_command(work: Path, command: Sequence[str]) -> list[str]:
-    """The command that runs ``command`` (Chromium), then removes ``work`` (if this died too).
+    """The command that runs ``command`` (Chromium) in ``work``, which it then removes.
 
-    The command's stdin and stdout become its fds 3 and 4 (``--remote-debugging-pipe``);
-    its exit status is the command's.
+    Its stdin must be a pipe the caller holds open while it needs ``work``; its stdout
+    gets Chromium's exit status, one line, once Chromium has ended; its exit status is
+    Chromium's (see above).
     """
     return ["/bin/sh", "-c", _KEEPER, "rrp-pin-chromium", str(work), *command]
 
@@ -124,6 +134,11 @@ def work_folder(temp_dir: Path | None = None) -> Path:
     ----------
     temp_dir
         Where; :func:`tempfile.gettempdir` when omitted.
+
+    Raises
+    ------
+    OSError
+        If it cannot be made.
     """
     remove_stale_folders(temp_dir)
     return Path(tempfile.mkdtemp(prefix=f"{FOLDER_PREFIX}{os.getpid()}-", dir=temp_dir))

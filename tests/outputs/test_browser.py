@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import base64
 import colorsys
+import json
 import re
+import time
 from pathlib import Path
 
 import numpy as np
@@ -15,11 +18,15 @@ import rrp_pin
 from rrp_pin.errors import RenderError
 from rrp_pin.outputs.browser import (
     CHROMIUM_ENV,
+    DECODE_JS,
+    commands_of,
     find_chromium,
-    launch_browser,
     render_still,
     start_still,
+    still_page,
+    synchronous_page,
 )
+from rrp_pin.outputs.meshcat_window import RecordingWindow
 from rrp_pin.outputs.scene import scene_html
 
 SIZE = (800, 600)
@@ -46,17 +53,12 @@ def stills(tmp_path_factory, chromium) -> tuple[str, dict[str, Image.Image]]:
     page = folder / "scene.html"
     page.write_text(scene_html(analysis, arm), encoding="utf-8")
     shots = (("first", 0.0), ("last", analysis.t_s[-1]))
-    browsers = [launch_browser(chromium) for _ in shots]  # one each: a hidden tab draws nothing
-    try:
-        started = [
-            start_still(page, folder / f"{name}.png", time_s=t, size_px=SIZE, browser=browser)
-            for (name, t), browser in zip(shots, browsers, strict=True)
-        ]
-        for job in started:
-            job.wait()
-    finally:
-        for browser in browsers:
-            browser.close()
+    started = [
+        start_still(page, folder / f"{name}.png", time_s=t, size_px=SIZE, chromium=chromium)
+        for name, t in shots
+    ]  # both at once
+    for job in started:
+        job.wait()
     images = {name: Image.open(folder / f"{name}.png").convert("RGB") for name, _ in shots}
     return arm.urdf, images
 
@@ -72,7 +74,7 @@ def test_the_arm_is_in_the_picture_in_its_colours(stills):
 
 
 def test_first_and_last_animation_frames_differ(stills):
-    """The move is animated; that a frame repeats exactly: tests/outputs/test_viewer_tab.py."""
+    """The move is animated: the still is paused where it is asked to be."""
     _, images = stills
     first, last = (np.asarray(images[k], dtype=int) for k in ("first", "last"))
     changed = np.abs(first - last).sum(axis=-1) > 30
@@ -99,8 +101,6 @@ def test_find_chromium_honours_the_environment(monkeypatch, tmp_path):
     named = rf"^cannot render the scene still: RRP_PIN_CHROMIUM={re.escape(str(missing))} is "
     with pytest.raises(RenderError, match=named + "not an executable file or a command on PATH"):
         render_still(tmp_path / "scene.html", tmp_path / "scene.png")
-    with pytest.raises(RenderError, match=named):
-        launch_browser()
     monkeypatch.delenv(CHROMIUM_ENV)
     monkeypatch.setenv("PATH", str(tmp_path))
     with pytest.raises(RenderError, match=r"^cannot render the scene still: no Chromium found"):
@@ -143,3 +143,61 @@ def test_a_still_job_can_be_closed_before_it_finishes(tmp_path, chromium):
     assert not (tmp_path / "never.png").exists()
     with pytest.raises(RenderError, match="already collected or cancelled"):
         job.wait()
+
+
+def test_a_still_that_takes_too_long_is_stopped(tmp_path):
+    fake = tmp_path / "fake-chromium"
+    fake.write_text("#!/bin/sh\nexec sleep 60\n")
+    fake.chmod(0o755)
+    page = tmp_path / "page.html"
+    page.write_text("<html><body></body></html>")
+    started = time.monotonic()
+    with pytest.raises(RenderError, match=r"fake-chromium took over 0.5 s$"):
+        render_still(page, tmp_path / "never.png", chromium=fake, timeout_s=0.5)
+    assert time.monotonic() - started < 5.0  # stopped, not waited for
+    assert not (tmp_path / "never.png").exists()
+
+
+def test_the_commands_are_the_snapshots_own_in_order_and_run_at_once(task_analysis):
+    empty = RecordingWindow().get_scene()
+    assert commands_of(empty) == ""
+    assert commands_of("<html><body><script>var viewer;</script></body></html>") is None
+    page = scene_html(task_analysis)
+    blobs = re.findall(r"octet-binary;base64,([A-Za-z0-9+/=]+)", page)
+    commands = commands_of(page)
+    assert re.findall(r'rrpBytes\("([A-Za-z0-9+/=]+)"\)', commands) == blobs
+    assert commands.startswith(DECODE_JS)
+    assert page.count('fetch("data:application/octet-binary') == len(blobs) > 50
+    assert 'fetch("data:application/octet-binary' not in synchronous_page(page)
+    calls = "viewer.handle_command_bytearray("
+    assert synchronous_page(page).count(calls) == page.count(calls)  # one for one
+    still = still_page(page, time_s=1.5)
+    assert still.index(calls) < still.index("animator.seek(1.5)") < still.index("</body>")
+
+
+def test_the_decoder_gives_pythons_bytes_with_and_without_the_browsers_own(tmp_path, chromium, rng):
+    """Each page paints itself green if its decoder gave Python's bytes, red if not.
+
+    The first uses the browser's own decoder where it has one; the second never does.
+    """
+    blobs = [base64.b64encode(rng.bytes(n)).decode() for n in (0, 1, 2, 3, 1000, 65537)]
+    expected = json.dumps([list(base64.b64decode(b)) for b in blobs], separators=(",", ":"))
+    jobs = []
+    kinds = (("own", "", "own"), ("loop", "delete Uint8Array.fromBase64;", "false"))
+    for kind, before, has_own in kinds:
+        check = (
+            f"{before}{DECODE_JS}const own = Boolean(Uint8Array.fromBase64);"
+            f"const got = JSON.stringify({json.dumps(blobs)}.map((b) => Array.from(rrpBytes(b))));"
+            f"document.body.style.background = own === {has_own} && got === {json.dumps(expected)}"
+            " ? '#00ff00' : '#ff0000';"
+        )
+        page = tmp_path / f"{kind}.html"
+        page.write_text(f"<html><body><script>{check}</script></body></html>", encoding="utf-8")
+        jobs.append(
+            start_still(page, tmp_path / f"{kind}.png", size_px=(64, 48), chromium=chromium)
+        )
+    for job in jobs:
+        job.wait()
+    for kind in ("own", "loop"):
+        colours = Image.open(tmp_path / f"{kind}.png").convert("RGB").getcolors()
+        assert colours == [(64 * 48, (0, 255, 0))], kind

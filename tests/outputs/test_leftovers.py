@@ -1,16 +1,19 @@
 """Nothing of a run is left in the temp folder, however it ends.
 
-The browser's work folder (``$TMPDIR/rrp-pin-<pid>-*``) holds Chromium's profile, its
-pages and Chromium's own ``TMPDIR``; it goes when the browser is closed, when the run is
-killed (the ``sh`` that started Chromium removes it), and at worst at the next run.
+A still's work folder (``$TMPDIR/rrp-pin-<pid>-*``) holds Chromium's profile, its page,
+its picture and Chromium's own ``TMPDIR``; it goes when the still is collected or closed,
+when the run is killed (the ``sh`` that started Chromium stops it and removes the folder),
+and at worst at the next run.
 """
 
 from __future__ import annotations
 
 import os
+import random
 import signal
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 from pathlib import Path
@@ -18,7 +21,8 @@ from pathlib import Path
 import pytest
 from temp_folder import BLANK_PAGE, dead_pid, fresh_temp_dir
 
-from rrp_pin.outputs.browser import CHROMIUM_ENV, launch_browser, render_still
+from rrp_pin.errors import RenderError
+from rrp_pin.outputs.browser import CHROMIUM_ENV, render_still, start_still
 from rrp_pin.outputs.chromium import remove_stale_folders
 
 SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "analyze.py"
@@ -89,15 +93,61 @@ def test_runs_sweeping_at_once_remove_each_stale_folder_once(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_a_still_and_a_closed_browser_leave_nothing(temp_dir, tmp_path, chromium):
+def _fake(tmp_path: Path, body: str) -> Path:
+    fake = tmp_path / "fake-chromium"
+    fake.write_text(f"#!/bin/sh\n{body}\n")
+    fake.chmod(0o755)
+    return fake
+
+
+def test_stills_made_and_stills_cut_short_leave_nothing(temp_dir, tmp_path, chromium):
     page = tmp_path / "blank.html"
     page.write_text(BLANK_PAGE, encoding="utf-8")
     render_still(page, tmp_path / "blank.png", chromium=chromium, size_px=(320, 240))
     assert (tmp_path / "blank.png").stat().st_size > 0
-    browser = launch_browser(chromium, warm=True)
-    time.sleep(0.5)  # the viewer tab loading
-    browser.close()
     assert list(temp_dir.iterdir()) == []
+    pause = random.Random(23).uniform
+    for i in range(3):  # stopped while Chromium starts, loads or draws
+        job = start_still(page, tmp_path / f"{i}.png", chromium=chromium, size_px=(200, 150))
+        time.sleep(pause(0.0, 0.6))
+        job.close()
+        assert list(temp_dir.iterdir()) == []  # at once: close waits for it
+        assert not (tmp_path / f"{i}.png").exists()
+
+
+def test_chromium_gets_its_temp_folder_and_profile_in_the_work_folder(temp_dir, tmp_path):
+    seen = tmp_path / "seen.txt"
+    fake = _fake(tmp_path, f'echo "$TMPDIR" "$@" > {seen}\necho "gone" >&2\nexit 5')
+    stale = temp_dir / f"rrp-pin-{dead_pid()}-old"
+    stale.mkdir()
+    page = tmp_path / "blank.html"
+    page.write_text(BLANK_PAGE, encoding="utf-8")
+    job = start_still(page, tmp_path / "x.png", chromium=fake)
+    assert not stale.exists()  # swept when the still started
+    (work,) = temp_dir.iterdir()
+    assert work.name.startswith(f"rrp-pin-{os.getpid()}-")
+    with pytest.raises(RenderError, match=r"fake-chromium exited 5 without a picture: gone$"):
+        job.wait()
+    chromium_tmp, *args = seen.read_text().split()
+    assert chromium_tmp == str(work / "tmp")
+    assert f"--user-data-dir={work / 'profile'}" in args
+    assert f"--screenshot={work / 'still.png'}" in args
+    assert args[-1] == (work / "still.html").as_uri()
+    job.close()  # again: nothing
+    assert list(temp_dir.iterdir()) == []
+    with pytest.raises(RenderError, match="already collected or cancelled"):
+        job.wait()
+
+
+def test_a_temp_folder_that_cannot_be_written_is_a_render_error(tmp_path, monkeypatch):
+    blocked = tmp_path / "a-file"
+    blocked.write_text("not a folder")
+    monkeypatch.setattr(tempfile, "tempdir", str(blocked))
+    page = tmp_path / "blank.html"
+    page.write_text(BLANK_PAGE, encoding="utf-8")
+    fake = _fake(tmp_path, "exit 0")
+    with pytest.raises(RenderError, match=r"^cannot render the scene still: no work folder for "):
+        start_still(page, tmp_path / "x.png", chromium=fake)
 
 
 def _start_run(tmp_dir: Path, out: Path, chromium: Path) -> subprocess.Popen[str]:
@@ -116,7 +166,7 @@ def _start_run(tmp_dir: Path, out: Path, chromium: Path) -> subprocess.Popen[str
 def _during_the_still(tmp_dir: Path, run: subprocess.Popen[str]) -> None:
     """Wait until the still is being rendered (its page is in the work folder)."""
     deadline = time.monotonic() + 120.0
-    while not list(tmp_dir.glob("rrp-pin-*/still-*.html")):
+    while not list(tmp_dir.glob("rrp-pin-*/still.html")):
         assert run.poll() is None, run.communicate()[1]
         assert time.monotonic() < deadline, "the run did not get to the still"
         time.sleep(0.01)
@@ -150,13 +200,13 @@ def test_ctrl_c_during_the_figures_says_so_in_one_line(tmp_path, chromium):
     tmp_dir = tmp_path / "tmp"
     tmp_dir.mkdir()
     run = _start_run(tmp_dir, tmp_path / "out", chromium)
-    _during_the_still(tmp_dir, run)  # the figures are drawn meanwhile, in a forked child
-    drawing = [
+    _during_the_still(tmp_dir, run)  # the figures are drawn next, in the run's own process
+    forked = [
         pid
         for pid in os.listdir("/proc")
         if pid.isdigit() and _parent_of(pid) == run.pid and _command_of(pid) == _command_of(run.pid)
     ]
-    assert len(drawing) == 1, "no figure child"
+    assert forked == [], "a forked child"
     os.killpg(run.pid, signal.SIGINT)  # what Ctrl-C in a terminal does
     stderr = run.communicate(timeout=60)[1]
     assert stderr.startswith("interrupted")
@@ -180,38 +230,46 @@ def _command_of(pid: str | int) -> bytes:
         return b""
 
 
-_WITH_A_FORKED_CHILD = """
-import multiprocessing, sys, time
+_HOLDING_A_STILL = """
+import sys, time
 from pathlib import Path
-from rrp_pin.outputs.devtools import Devtools
+from rrp_pin.outputs.browser import start_still
 
-devtools = Devtools(Path(sys.argv[1]), [])
-child = multiprocessing.get_context("fork").Process(target=time.sleep, args=(60,))
-child.start()
-print(child.pid, devtools.work, flush=True)
+job = start_still(Path(sys.argv[2]), Path(sys.argv[3]), chromium=Path(sys.argv[1]))
+print(job.work, flush=True)
 time.sleep(60)
 """
 
 
-def test_a_killed_run_frees_chromium_even_while_its_forked_child_runs(tmp_path):
-    """The figures' child does not hold Chromium's pipe open after the run is killed."""
-    fake = tmp_path / "fake-chromium"
-    fake.write_text("#!/bin/sh\nexec cat <&3 >/dev/null\n")  # ends when the pipe closes
-    fake.chmod(0o755)
+@pytest.mark.parametrize("how", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "kill -9"])
+def test_a_killed_run_stops_its_chromium_at_once(tmp_path, how):
+    """A Chromium that would run on for a minute is stopped, and its folder removed."""
+    fake = _fake(tmp_path, f"echo $$ > {tmp_path / 'pid'}\nexec sleep 60")
+    page = tmp_path / "blank.html"
+    page.write_text(BLANK_PAGE, encoding="utf-8")
     tmp_dir = tmp_path / "tmp"
     tmp_dir.mkdir()
     run = subprocess.Popen(
-        [sys.executable, "-c", _WITH_A_FORKED_CHILD, str(fake)],
+        [sys.executable, "-c", _HOLDING_A_STILL, str(fake), str(page), str(tmp_path / "x.png")],
         env={**os.environ, "TMPDIR": str(tmp_dir)},
         stdout=subprocess.PIPE,
         text=True,
     )
-    child, work = run.stdout.readline().split()
     try:
-        assert Path(work).parent == tmp_dir
-        run.kill()
+        work = Path(run.stdout.readline().strip())
+        assert work.parent == tmp_dir
+        deadline = time.monotonic() + 10.0
+        while not (tmp_path / "pid").exists():
+            assert time.monotonic() < deadline, "the fake Chromium did not start"
+            time.sleep(0.01)
+        run.send_signal(how)
         run.wait()
-        assert _eventually_empty(tmp_dir, timeout_s=10.0) == []  # not after the child's 60 s
+        assert _eventually_empty(tmp_dir, timeout_s=10.0) == []  # not after the fake's 60 s
+        chromium = int((tmp_path / "pid").read_text())
+        deadline = time.monotonic() + 5.0
+        while _command_of(chromium) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not _command_of(chromium), "Chromium runs on"
     finally:
-        os.kill(int(child), signal.SIGKILL)
+        run.kill()
         run.stdout.close()
