@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from rrp_pin._markdown import table
+from rrp_pin._markdown import code, inert, name, table
 from rrp_pin.model.params import ArmParams
 
 if TYPE_CHECKING:
@@ -263,16 +263,16 @@ def _cells(analysis: Analysis) -> list[tuple[str, list[str]]]:
 
 def markdown(analysis: Analysis) -> str:
     """The case and the peak efforts as Markdown (what Jupyter shows for an analysis)."""
-    rows = [[f"`{joint}`", *cells] for joint, cells in _cells(analysis)]
+    rows = [[code(joint), *cells] for joint, cells in _cells(analysis)]
     lines = [
-        f"**Holding efforts along a straight path**: {case_line(analysis)}",
+        f"**Holding efforts along a straight path**: {name(case_line(analysis))}",
         "",
         f"Peak holding efforts (signed, at the largest magnitude; {_units(analysis)}):",
         "",
         *table(["joint", *_titles(analysis)], rows),
     ]
-    lines += [f"- warning: {w}" for w in analysis.warnings]
-    return "\n".join(lines).rstrip() + "\n"
+    lines += [f"- warning: {name(w)}" for w in analysis.warnings]
+    return inert("\n".join(lines).rstrip() + "\n")
 
 
 def html(analysis: Analysis) -> str:

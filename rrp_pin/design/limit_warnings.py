@@ -119,7 +119,8 @@ def self_holding_warnings(
         if np.isfinite(limit) and np.any(over):
             i = int(np.argmax(np.abs(bias[:, j])))
             out.append(
-                f"joint {name} cannot hold the arm itself: {held} alone needs "
+                f"joint {name} cannot hold the arm itself: {held} alone "
+                f"{'need' if ' and ' in held else 'needs'} "
                 f"{100 * abs(bias[i, j]) / limit:.0f} % of its effort limit (at t = "
                 f"{t_s[i]:.4g} s), so no tip force can be held there (capability 0)"
             )

@@ -240,5 +240,5 @@ def test_a_moment_over_a_limit_leaves_no_capability_and_says_so():
     assert set(analysis.capacity.every_direction_joint) == {0}
     (line,) = [w for w in analysis.warnings if "cannot hold the arm itself" in w]
     assert line.startswith(
-        "joint theta1 cannot hold the arm itself: gravity and the tip moment alone needs 125 %"
+        "joint theta1 cannot hold the arm itself: gravity and the tip moment alone need 125 %"
     )

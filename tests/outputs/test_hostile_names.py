@@ -135,3 +135,12 @@ def test_node_names_are_safe_unique_and_keep_plain_names():
         "a_b",
         "_",
     ]
+
+
+def test_the_notebook_view_has_no_html_and_keeps_names_in_their_code_spans(hostile):
+    shown = hostile._repr_markdown_()
+    assert "<" not in shown
+    assert ">" not in shown
+    assert "| `` =HYPERLINK(" not in shown  # no backtick in these names: one-tick spans
+    assert '| `=HYPERLINK("http://evil.example/?leak","click")` |' in shown
+    assert "| `&lt;script&gt;alert(3)&lt;/script&gt;` |" in shown
