@@ -82,9 +82,7 @@ _DRIVEN = ("revolute", "continuous", "prismatic")
 # What urdfdom's std::istringstream reads as a double, and nothing else (no "1_0", "0x1p3",
 # no "٥" or "５": Python's float() reads any Unicode digit, C++ only ASCII ones). ASCII
 # classes spelled out: in Python, \d and \s also match other scripts' digits and spaces.
-_NUMBER = re.compile(
-    r"[ \t\n\r]*[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?", re.ASCII
-)
+_NUMBER = re.compile(r"[ \t\n\r]*[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?", re.ASCII)
 _NAMED = ("name", "link", "joint", "filename")
 
 
@@ -305,7 +303,8 @@ def check_urdf(text: str, source: str) -> ET.Element:
     or :data:`MAX_CHAIN_DEPTH`, links with two parents and loops; numbers urdfdom would read
     otherwise or not at all, non-finite ones and ones past the module's bounds (in origins,
     axes, shapes, colours, masses, inertias, limits, mimic rules, dynamics); negative masses,
-    moments of inertia (beyond round-off: :data:`INERTIA_ROUNDING`), efforts and velocities, zero joint axes and lower limits above upper ones. Give Pinocchio
+    moments of inertia (beyond round-off: :data:`INERTIA_ROUNDING`), efforts and velocities,
+    zero joint axes and lower limits above upper ones. Give Pinocchio
     :func:`~rrp_pin.model.native_output.canonical_text` of the returned root.
 
     Raises
