@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -21,14 +20,6 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.function_scoped_fixture],
 )
 settings.load_profile("rrp")
-
-
-@pytest.fixture(scope="session", autouse=True)
-def _equations_cache(tmp_path_factory: pytest.TempPathFactory) -> None:
-    """Cached derivations go to a folder of this test session (command runs inherit it)."""
-    from rrp_pin.symbolic.cache import CACHE_ENV
-
-    os.environ[CACHE_ENV] = str(tmp_path_factory.mktemp("equations-cache"))
 
 
 @pytest.fixture(scope="session")

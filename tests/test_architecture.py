@@ -1,8 +1,9 @@
-"""The package's shape: stages that import one way, small modules, explicit exports."""
+"""The package's shape: stages that import one way, no import circles, small modules, exports."""
 
 from __future__ import annotations
 
 import ast
+import functools
 import importlib.util
 from pathlib import Path
 
@@ -17,7 +18,6 @@ FOUNDATION = (
     "rrp_pin.errors",
     "rrp_pin._validate",
     "rrp_pin._markdown",
-    "rrp_pin._lazy",
     "rrp_pin.stopwatch",
 )
 ANALYSIS = (
@@ -77,6 +77,7 @@ EXPORTS_BEFORE_THE_SPLIT = (
 )
 
 
+@functools.cache
 def _modules() -> dict[str, Path]:
     out = {}
     for path in sorted(PACKAGE.rglob("*.py")):
@@ -123,6 +124,80 @@ def test_imports_run_from_later_stages_to_earlier_ones(module):
         if _stage(name) > _stage(module)
     }
     assert later == {}, f"{module} ({STAGES[_stage(module)][0]}) imports from a later stage"
+
+
+@functools.cache
+def _graph() -> dict[str, set[str]]:
+    """Each module's rrp_pin modules (every import, as :func:`_imported` finds them)."""
+    modules = _modules()
+    return {
+        module: {name for name in _imported(module, path) if name in modules}
+        for module, path in modules.items()
+    }
+
+
+def _reachable(graph: dict[str, set[str]], start: str) -> set[str]:
+    """The modules ``start`` imports, directly or through others."""
+    found: set[str] = set()
+    todo = list(graph[start])
+    while todo:
+        name = todo.pop()
+        if name not in found:
+            found.add(name)
+            todo += graph.get(name, ())
+    return found
+
+
+def _circles(graph: dict[str, set[str]]) -> list[tuple[str, ...]]:
+    """Each set of modules that import one another, directly or transitively, sorted."""
+    reach = {module: _reachable(graph, module) for module in graph}
+    out: list[tuple[str, ...]] = []
+    seen: set[str] = set()
+    for module in sorted(graph):
+        if module in seen or module not in reach[module]:
+            continue
+        circle = tuple(sorted(n for n in reach[module] if module in reach.get(n, ())))
+        seen |= set(circle)
+        out.append(circle)
+    return out
+
+
+def _described(circle: tuple[str, ...], graph: dict[str, set[str]]) -> str:
+    return "; ".join(f"{m} imports {', '.join(sorted(graph[m] & set(circle)))}" for m in circle)
+
+
+# Circles known at issue 24 in another engineer's area, each expected to fail until it is
+# broken (xfail_strict: the mark must then go).
+KNOWN_CIRCLES = {"analysis": "issue 24: rrp_pin.describe/result/table import one another"}
+
+
+@pytest.mark.parametrize(
+    "stage",
+    [
+        pytest.param(name, marks=pytest.mark.xfail(reason=KNOWN_CIRCLES[name]))
+        if name in KNOWN_CIRCLES
+        else name
+        for name, _ in STAGES
+    ],
+)
+def test_no_module_imports_one_that_imports_it_back(stage):
+    """Not within a stage either: not directly, not through other modules."""
+    graph = _graph()
+    index = [name for name, _ in STAGES].index(stage)
+    circles = [c for c in _circles(graph) if any(_stage(m) == index for m in c)]
+    assert circles == [], "import circles: " + " | ".join(_described(c, graph) for c in circles)
+
+
+def test_the_circle_rule_catches_a_circle_through_other_modules():
+    graph = {"a": {"b"}, "b": {"c"}, "c": {"a", "d"}, "d": set(), "e": {"a"}, "f": {"f"}}
+    assert _circles(graph) == [("a", "b", "c"), ("f",)]
+    # The graph sees imports under TYPE_CHECKING and inside functions: text imports
+    # equations for an annotation and to derive, seed_forms at the top.
+    assert _graph()["rrp_pin.symbolic.text"] >= {
+        "rrp_pin.symbolic.equations",
+        "rrp_pin.symbolic.seed_forms",
+    }
+    assert "rrp_pin.symbolic.text" not in _reachable(_graph(), "rrp_pin.symbolic.equations")
 
 
 def test_the_stage_rule_catches_an_upward_import():

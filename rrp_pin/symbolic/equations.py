@@ -18,10 +18,10 @@ from rrp_pin.symbolic.derive import Derived, derive
 from rrp_pin.symbolic.exact import Snap, largest_change_rad
 from rrp_pin.symbolic.identity import is_identity
 from rrp_pin.symbolic.latex import effort_latex, latex_of, symbol_latex
+from rrp_pin.symbolic.notes import notes_on
 from rrp_pin.symbolic.numeric import NumericEquations, lambdified
 from rrp_pin.symbolic.simplify import Job, simplify_within
 from rrp_pin.symbolic.sources import source_of
-from rrp_pin.symbolic.text import notes_on
 
 if TYPE_CHECKING:
     import sympy

@@ -2,22 +2,27 @@
 
 :class:`EquationsText` holds the LaTeX of every line, the symbol table, what was
 simplified and snapped and, for the RRP arm, the residuals against the report. The
-outputs render it; :mod:`rrp_pin.symbolic.cache` keeps it between runs.
+outputs render it; the RRP arm's is shipped with the package
+(:mod:`rrp_pin.symbolic.shipped`), a robot's is made by :func:`derived_text`.
 """
 
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass, replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from rrp_pin.symbolic.latex import effort_latex, latex_of
+from rrp_pin.symbolic.notes import notes_on
 from rrp_pin.symbolic.seed_forms import seed_residuals
 
 if TYPE_CHECKING:
+    from rrp_pin.model.arm import Arm
+    from rrp_pin.model.robot import Robot
     from rrp_pin.symbolic.equations import Equations
 
-__all__ = ["EquationsText", "notes_on", "text_of"]
+__all__ = ["EquationsText", "derived_text", "text_of"]
 
 
 @dataclass(frozen=True)
@@ -63,21 +68,24 @@ class EquationsText:
         """The same equations for an arm with other parameter values."""
         return replace(self, values=dict(values))
 
+    def to_data(self) -> dict[str, Any]:
+        """The text as plain data (lists, dicts, strings, numbers) for JSON."""
+        return asdict(self)
+
     def to_json(self) -> str:
         """The text as JSON (:meth:`from_json` reads it back)."""
-        return json.dumps(asdict(self), sort_keys=True)
+        return json.dumps(self.to_data(), sort_keys=True)
 
     @classmethod
-    def from_json(cls, text: str) -> EquationsText:
-        """Read :meth:`to_json`'s output.
+    def from_data(cls, data: Mapping[str, Any]) -> EquationsText:
+        """Read :meth:`to_data`'s output (as JSON gives it back).
 
         Raises
         ------
         ValueError
-            If the text is not such JSON.
+            If ``data`` is not such data.
         """
         try:
-            data = json.loads(text)
             return cls(
                 name=str(data["name"]),
                 joints=tuple((str(a), str(b), bool(c)) for a, b, c in data["joints"]),
@@ -94,21 +102,20 @@ class EquationsText:
         except (KeyError, TypeError, ValueError, AttributeError) as error:
             raise ValueError(f"not the text of equations: {error}") from None
 
+    @classmethod
+    def from_json(cls, text: str) -> EquationsText:
+        """Read :meth:`to_json`'s output.
 
-def notes_on(snapped: int, largest_rad: float, simplified: tuple[bool, ...]) -> tuple[str, ...]:
-    """The one-line notes on ``snapped`` angles and on what was not simplified."""
-    out = []
-    if snapped:
-        out.append(
-            f"equations: {snapped} angles of the URDF read as multiples of pi "
-            f"(largest change {largest_rad:.2g} rad)"
-        )
-    if not all(simplified):
-        out.append(
-            f"equations: {sum(simplified)} of {len(simplified)} expressions "
-            f"simplified within the budget; the others are shown as derived"
-        )
-    return tuple(out)
+        Raises
+        ------
+        ValueError
+            If the text is not such JSON.
+        """
+        try:
+            data = json.loads(text)
+        except ValueError as error:
+            raise ValueError(f"not the text of equations: {error}") from None
+        return cls.from_data(data)
 
 
 def text_of(eqs: Equations) -> EquationsText:
@@ -142,3 +149,26 @@ def text_of(eqs: Equations) -> EquationsText:
         largest_snap_rad=eqs.largest_snap_rad,
         residuals=residuals,
     )
+
+
+def derived_text(arm: Arm | Robot, *, moment: bool = False) -> EquationsText:
+    """The text of ``arm``'s equations, derived now (:func:`rrp_pin.equations`) and checked.
+
+    Parameters
+    ----------
+    arm
+        A robot (:func:`rrp_pin.load_robot`) or the RRP arm (whose text is also shipped
+        with the package: :func:`rrp_pin.symbolic.shipped.rrp_equations_text`).
+    moment
+        Also derive the efforts against a tip moment.
+
+    Raises
+    ------
+    ResultCheckError
+        If a printed line is not the derived expression.
+    """
+    from rrp_pin.symbolic.equations import equations
+
+    eqs = equations(arm, moment=moment)
+    eqs.check()
+    return text_of(eqs)

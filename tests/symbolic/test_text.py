@@ -1,7 +1,9 @@
 import pytest
 
 import rrp_pin
-from rrp_pin.symbolic.text import EquationsText, notes_on, text_of
+from rrp_pin.symbolic.equations import Equations
+from rrp_pin.symbolic.notes import notes_on
+from rrp_pin.symbolic.text import EquationsText, derived_text, text_of
 
 
 def test_the_text_has_every_line_the_symbols_and_the_residuals(rrp_equations):
@@ -41,3 +43,23 @@ def test_a_robot_has_no_residuals(tmp_path):
     text = text_of(rrp_pin.equations(robot, simplify=False))
     assert text.residuals == ()
     assert text.parameters == (("g", "g"),)
+
+
+def test_derived_text_is_the_text_of_a_checked_derivation(tmp_path, monkeypatch):
+    from independent import MIMIC
+
+    path = tmp_path / "m.urdf"
+    path.write_text(MIMIC.format(kind="prismatic"))
+    robot = rrp_pin.load_robot(rrp_pin.RobotSpec(urdf=str(path), tip_frame="tip"))
+    checked = []
+    check = Equations.check
+
+    def recording(self):
+        checked.append(self)
+        check(self)
+
+    monkeypatch.setattr(Equations, "check", recording)
+    text = derived_text(robot, moment=True)
+    (eqs,) = checked
+    assert eqs.moment is not None
+    assert text == text_of(eqs)
