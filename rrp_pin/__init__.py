@@ -17,99 +17,45 @@ joints along it) <- :mod:`rrp_pin.design` (sizing, envelope) <- the case, its co
 the analysis (:mod:`~rrp_pin.case`, :mod:`~rrp_pin.config`, :mod:`~rrp_pin.analysis`,
 :mod:`~rrp_pin.result`, :mod:`~rrp_pin.describe`) <- :mod:`rrp_pin.outputs` <- the
 command line (:mod:`~rrp_pin.cli`). :mod:`~rrp_pin.errors` serves them all. Importing
-the package loads neither Pinocchio, matplotlib, meshcat nor SymPy, and each exported
-name's module is imported when the name is first used.
+the package imports its modules and NumPy; Pinocchio, xacro, matplotlib, meshcat, SymPy,
+SciPy and pandas are imported by the functions that need them.
 """
 
-from typing import TYPE_CHECKING
-
-from rrp_pin._lazy import lazy_exports
-
-if TYPE_CHECKING:
-    from rrp_pin.analysis import analyze
-    from rrp_pin.case import Case, seed_case
-    from rrp_pin.config import load_config
-    from rrp_pin.design.capacity import Capacity
-    from rrp_pin.design.envelope import Envelope, envelope
-    from rrp_pin.design.motor_sizing import MotorSizing
-    from rrp_pin.design.polytope import ForcePolytope
-    from rrp_pin.design.quasi_static import QuasiStatic
-    from rrp_pin.design.sizing import Sizing, size_actuators
-    from rrp_pin.errors import (
-        AxisSingularityError,
-        ConfigError,
-        InvalidValueError,
-        MissingExtraError,
-        ModelBuildError,
-        ModelLimitError,
-        RenderError,
-        ResultCheckError,
-        RRPError,
-        TrackingError,
-        UnreachableError,
-    )
-    from rrp_pin.model import Arm, ArmParams, Robot, RobotSpec, build_arm, load_robot
-    from rrp_pin.motion import Segment, StraightPath, Task, TrapezoidalProfile
-    from rrp_pin.outputs import (
-        Scene,
-        Written,
-        make_figures,
-        make_scene,
-        report_markdown,
-        scene_html,
-        write_artifacts,
-    )
-    from rrp_pin.result import Analysis, Peak
-    from rrp_pin.symbolic import Equations, equations
-
-
-_EXPORTS = {
-    "Analysis": "rrp_pin.result",
-    "analyze": "rrp_pin.analysis",
-    "Arm": "rrp_pin.model",
-    "ArmParams": "rrp_pin.model",
-    "AxisSingularityError": "rrp_pin.errors",
-    "build_arm": "rrp_pin.model",
-    "Capacity": "rrp_pin.design.capacity",
-    "Case": "rrp_pin.case",
-    "ConfigError": "rrp_pin.errors",
-    "Envelope": "rrp_pin.design.envelope",
-    "envelope": "rrp_pin.design.envelope",
-    "Equations": "rrp_pin.symbolic",
-    "equations": "rrp_pin.symbolic",
-    "ForcePolytope": "rrp_pin.design.polytope",
-    "InvalidValueError": "rrp_pin.errors",
-    "load_config": "rrp_pin.config",
-    "load_robot": "rrp_pin.model",
-    "make_figures": "rrp_pin.outputs",
-    "make_scene": "rrp_pin.outputs",
-    "MissingExtraError": "rrp_pin.errors",
-    "ModelBuildError": "rrp_pin.errors",
-    "ModelLimitError": "rrp_pin.errors",
-    "MotorSizing": "rrp_pin.design.motor_sizing",
-    "Peak": "rrp_pin.result",
-    "QuasiStatic": "rrp_pin.design.quasi_static",
-    "RenderError": "rrp_pin.errors",
-    "report_markdown": "rrp_pin.outputs",
-    "ResultCheckError": "rrp_pin.errors",
-    "Robot": "rrp_pin.model",
-    "RobotSpec": "rrp_pin.model",
-    "RRPError": "rrp_pin.errors",
-    "Scene": "rrp_pin.outputs",
-    "scene_html": "rrp_pin.outputs",
-    "seed_case": "rrp_pin.case",
-    "Segment": "rrp_pin.motion",
-    "size_actuators": "rrp_pin.design.sizing",
-    "Sizing": "rrp_pin.design.sizing",
-    "StraightPath": "rrp_pin.motion",
-    "Task": "rrp_pin.motion",
-    "TrackingError": "rrp_pin.errors",
-    "TrapezoidalProfile": "rrp_pin.motion",
-    "UnreachableError": "rrp_pin.errors",
-    "write_artifacts": "rrp_pin.outputs",
-    "Written": "rrp_pin.outputs",
-}
-"""Where each exported name lives; imported on first use (:func:`__getattr__`)."""
+from rrp_pin.analysis import analyze
+from rrp_pin.case import Case, seed_case
+from rrp_pin.config import load_config
+from rrp_pin.design.capacity import Capacity
+from rrp_pin.design.envelope import Envelope, envelope
+from rrp_pin.design.motor_sizing import MotorSizing
+from rrp_pin.design.polytope import ForcePolytope
+from rrp_pin.design.quasi_static import QuasiStatic
+from rrp_pin.design.sizing import Sizing, size_actuators
+from rrp_pin.errors import (
+    AxisSingularityError,
+    ConfigError,
+    InvalidValueError,
+    MissingExtraError,
+    ModelBuildError,
+    ModelLimitError,
+    RenderError,
+    ResultCheckError,
+    RRPError,
+    TrackingError,
+    UnreachableError,
+)
+from rrp_pin.model import Arm, ArmParams, Robot, RobotSpec, build_arm, load_robot
+from rrp_pin.motion import Segment, StraightPath, Task, TrapezoidalProfile
+from rrp_pin.outputs import (
+    Scene,
+    Written,
+    make_figures,
+    make_scene,
+    report_markdown,
+    scene_html,
+    write_artifacts,
+)
+from rrp_pin.result import Analysis, Peak
+from rrp_pin.symbolic import Equations, equations
 
 __all__ = [
     "Analysis",
@@ -159,10 +105,3 @@ __all__ = [
 ]
 
 __version__ = "0.1.0"
-
-
-__getattr__ = lazy_exports(__name__, _EXPORTS, globals())
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))

@@ -9,29 +9,10 @@ Modules: :mod:`~rrp_pin.outputs.plots`, :mod:`~rrp_pin.outputs.envelope_map`,
 :class:`rrp_pin.Analysis`; nothing here computes physics.
 """
 
-from __future__ import annotations
-
-from typing import TYPE_CHECKING
-
-from rrp_pin._lazy import lazy_exports
-
-if TYPE_CHECKING:
-    from rrp_pin.outputs.artifacts import Written, write_artifacts
-    from rrp_pin.outputs.plots import make_figures
-    from rrp_pin.outputs.report import report_markdown
-    from rrp_pin.outputs.scene import Scene, make_scene, scene_html
-
-_EXPORTS = {
-    "Scene": "rrp_pin.outputs.scene",
-    "Written": "rrp_pin.outputs.artifacts",
-    "make_figures": "rrp_pin.outputs.plots",
-    "make_scene": "rrp_pin.outputs.scene",
-    "report_markdown": "rrp_pin.outputs.report",
-    "scene_html": "rrp_pin.outputs.scene",
-    "write_artifacts": "rrp_pin.outputs.artifacts",
-}
-"""Where each exported name lives; imported on first use, so that a module of this
-package (the browser, started first by the command) can be imported alone."""
+from rrp_pin.outputs.artifacts import Written, write_artifacts
+from rrp_pin.outputs.plots import make_figures
+from rrp_pin.outputs.report import report_markdown
+from rrp_pin.outputs.scene import Scene, make_scene, scene_html
 
 __all__ = [
     "Scene",
@@ -42,6 +23,3 @@ __all__ = [
     "scene_html",
     "write_artifacts",
 ]
-
-
-__getattr__ = lazy_exports(__name__, _EXPORTS, globals())
