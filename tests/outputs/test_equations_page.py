@@ -7,6 +7,7 @@ from independent import MIMIC
 
 import rrp_pin
 from rrp_pin.outputs.equations_page import equations_markdown, equations_section
+from rrp_pin.symbolic.shipped import rrp_equations_text
 from rrp_pin.symbolic.text import text_of
 
 DOCS_PAGE = Path(__file__).resolve().parents[2] / "docs" / "equations.md"
@@ -54,6 +55,7 @@ def test_the_docs_page_is_the_seed_runs_equations_md(seed_arm):
         "docs/equations.md is stale: run scripts/analyze.py --equations and copy "
         "out/equations.md to docs/"
     )
+    assert equations_markdown(rrp_equations_text(seed_arm)) == expected  # what a run shows
 
 
 def test_the_seed_report_shows_the_equations_after_the_sign_convention(seed_out):
