@@ -295,6 +295,54 @@ def _check_tree(root: ET.Element, source: str) -> None:
             raise ModelLimitError(source, what, depth[start], MAX_CHAIN_DEPTH, "joints")
 
 
+def _check_mimic_order(root: ET.Element, source: str) -> None:
+    """Each leader read before its mimic joints, as Pinocchio needs it.
+
+    Pinocchio adds the joints in urdfdom's order, depth first from the root, the joints of
+    each link in name order (urdfdom keeps them in a ``std::map``), and refuses a mimic
+    joint whose leader it has not added yet, or that mimics no joint at all ("The parent
+    joint of the mimic joint is not in the kinematic tree": example-robot-data's romeo and
+    talos_full the one, alex_psyonic_hands the other).
+    """
+    joints = root.findall("joint")
+    names = {joint.get("name") for joint in joints}
+    children: dict[str, list[tuple[str, str]]] = {}
+    has_parent = set()
+    for joint in joints:
+        parent, child = joint.find("parent"), joint.find("child")
+        if parent is not None and child is not None:
+            name, child_link = joint.get("name", "?"), child.get("link", "")
+            children.setdefault(parent.get("link", ""), []).append((name, child_link))
+            has_parent.add(child_link)
+    order: dict[str, int] = {}  # each joint's place in Pinocchio's depth-first reading
+    roots = [link.get("name", "") for link in root.findall("link")]
+    stack = [(name, "") for name in reversed(roots) if name not in has_parent]
+    while stack:  # no loop: _check_tree ran first
+        link, joint_name = stack.pop()
+        if joint_name:
+            order[joint_name] = len(order)
+        below = sorted(children.get(link, ()), reverse=True)  # the smallest name on top
+        stack += [(child_link, name) for name, child_link in below]
+    for joint in joints:
+        mimic, name = joint.find("mimic"), joint.get("name", "?")
+        if mimic is None:
+            continue
+        leader = mimic.get("joint", "")
+        if leader not in names:
+            raise ModelBuildError(
+                source,
+                f"joint {name} mimics {leader!r}, which is not a joint of the URDF; in a copy "
+                f"of the URDF, name its leader or remove the <mimic> of {name}",
+            )
+        if leader in order and name in order and order[leader] > order[name]:
+            raise ModelBuildError(
+                source,
+                f"joint {name} mimics {leader}, which Pinocchio reads after it (it reads a "
+                f"link's joints in name order) and so cannot load; in a copy of the URDF, "
+                f"rename {leader} to sort before {name} or remove the <mimic> of {name}",
+            )
+
+
 def check_urdf(text: str, source: str) -> ET.Element:
     """Check a URDF before Pinocchio reads it; return its root element.
 
@@ -316,6 +364,7 @@ def check_urdf(text: str, source: str) -> ET.Element:
     """
     root = parse_urdf(text, source)
     _check_tree(root, source)
+    _check_mimic_order(root, source)
     _check_names(root, source)
     for material in root.findall("material"):
         for color in material.findall("color"):

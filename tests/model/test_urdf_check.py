@@ -305,3 +305,77 @@ def test_only_a_moment_of_inertia_negative_beyond_round_off_is_refused(moments, 
 def test_icub_with_round_off_in_an_inertia_loads(name):
     robot = load_robot(RobotSpec(example_robot_data=name))
     assert robot.model.nv >= 29
+
+
+LEADER_AND_MIMIC = """<robot name="m"><link name="base"/><link name="l1"/><link name="l2"/>
+  <link name="l3"/>
+  <joint name="{leader}" type="revolute"><parent link="base"/><child link="l1"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="{follower}" type="revolute"><parent link="{parent}"/><child link="l2"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
+    <mimic joint="{leader}"/></joint>
+  <joint name="f" type="fixed"><parent link="l2"/><child link="l3"/></joint>
+</robot>"""
+
+
+@pytest.mark.parametrize(
+    ("leader", "follower", "parent", "readable"),
+    [
+        ("a", "b", "base", True),
+        ("b", "a", "base", False),  # siblings: Pinocchio reads a before b
+        ("b", "a", "l1", True),  # below its leader: read after it whatever the names
+        ("LHand", "LFinger21", "base", False),  # romeo's pair
+    ],
+)
+def test_a_mimic_joint_read_before_its_leader_is_refused_in_one_line(
+    leader, follower, parent, readable
+):
+    import pinocchio as pin
+
+    text = LEADER_AND_MIMIC.format(leader=leader, follower=follower, parent=parent)
+    if readable:  # the independent route: Pinocchio itself
+        assert pin.buildModelFromXML(text, mimic=True).njoints == 3
+        check_urdf(text, "m.urdf")
+        return
+    with pytest.raises((RuntimeError, ValueError), match="mimic joint is not in the kinematic"):
+        pin.buildModelFromXML(text, mimic=True)
+    with pytest.raises(
+        rrp_pin.ModelBuildError,
+        match=rf"^cannot build a model from m.urdf: joint {follower} mimics {leader}, which "
+        r"Pinocchio reads after it \(it reads a link's joints in name order\) and so cannot "
+        rf"load; in a copy of the URDF, rename {leader} to sort before {follower} or remove "
+        rf"the <mimic> of {follower}$",
+    ):
+        check_urdf(text, "m.urdf")
+
+
+@pytest.mark.parametrize(
+    ("name", "follower", "leader"),
+    [
+        ("romeo", "LFinger21", "LHand"),
+        ("talos_full", None, None),
+        ("alex_psyonic_hands", "Left_index_q2", "'index_q1'"),  # not a joint of it
+    ],
+)
+def test_example_robots_pinocchio_cannot_mimic_say_which_joint(name, follower, leader):
+    with pytest.raises(
+        rrp_pin.ModelBuildError,
+        match=r"^cannot build a model from .*: joint \S+ mimics \S+, which (Pinocchio reads "
+        r"after it .*|is not a joint of the URDF); in a copy of the URDF, .* <mimic> of \S+$",
+    ) as caught:
+        load_robot(RobotSpec(example_robot_data=name))
+    message = str(caught.value)
+    assert "\n" not in message
+    if follower:
+        assert f"joint {follower} mimics {leader}, " in message
+
+
+def test_a_mimic_joint_of_no_joint_is_refused_in_one_line():
+    text = LEADER_AND_MIMIC.format(leader="a", follower="b", parent="base")
+    text = text.replace('<mimic joint="a"/>', '<mimic joint="q1"/>')
+    with pytest.raises(
+        rrp_pin.ModelBuildError,
+        match=r"^cannot build a model from m.urdf: joint b mimics 'q1', which is not a joint of "
+        r"the URDF; in a copy of the URDF, name its leader or remove the <mimic> of b$",
+    ):
+        check_urdf(text, "m.urdf")
