@@ -7,8 +7,12 @@ file), :mod:`~rrp_pin.symbolic.derive` (gravity, force and moment efforts),
 :mod:`~rrp_pin.symbolic.identity` (proof of equality by algebra),
 :mod:`~rrp_pin.symbolic.simplify` (readable forms within a time budget),
 :mod:`~rrp_pin.symbolic.latex` (the report's notation), :mod:`~rrp_pin.symbolic.numeric`
-(fast functions by ``lambdify``) and :mod:`~rrp_pin.symbolic.equations` (the result).
-SymPy is imported only when a function here runs.
+(fast functions by ``lambdify``), :mod:`~rrp_pin.symbolic.notes` (what was snapped or
+left unsimplified), :mod:`~rrp_pin.symbolic.equations` (the result),
+:mod:`~rrp_pin.symbolic.seed_forms` (the report's own expressions, against it),
+:mod:`~rrp_pin.symbolic.text` (the result as plain text for the pages) and
+:mod:`~rrp_pin.symbolic.shipped` (the RRP arm's text, shipped with the package). SymPy is
+imported only when a function here runs.
 """
 
 from rrp_pin.symbolic.equations import Equations, equations
