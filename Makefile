@@ -36,7 +36,7 @@ docs: $(TEST_STAMP)
 	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict
 
 test: lint docs
-	$(BIN)/python -m pytest -n auto --dist loadfile
+	RRP_PIN_SITE=$(CURDIR)/build/site $(BIN)/python -m pytest -n auto --dist loadfile
 
 format: $(TEST_STAMP)
 	$(BIN)/ruff format .

@@ -191,7 +191,15 @@ def _mkdocs_build(config: Path, site_dir: Path) -> subprocess.CompletedProcess:
 
 @pytest.fixture(scope="session")
 def site(tmp_path_factory) -> Path:
-    """The docs site, built once per session as `make docs` builds it (strict), elsewhere."""
+    """The docs site, built once per session as `make docs` builds it (strict), elsewhere.
+
+    ``make test`` builds the site first (its ``docs`` target) and names the folder in
+    ``RRP_PIN_SITE``: these tests then read that build of the same tree instead of making
+    a second one.
+    """
+    built = os.environ.get("RRP_PIN_SITE")
+    if built:
+        return Path(built)
     out = tmp_path_factory.mktemp("site")
     build = _mkdocs_build(ROOT / "mkdocs.yml", out)
     assert build.returncode == 0, build.stdout + build.stderr
