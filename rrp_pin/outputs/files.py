@@ -3,16 +3,20 @@
 A run writes a complete new folder beside the output folder (``.rrp-<key>.stage-<pid>``,
 a short name, so that an output folder's name may have all of 255 bytes), then swaps it in
 with one atomic exchange of the two folders (Linux ``renameat2(RENAME_EXCHANGE)``; where
-that is missing, two renames of whole folders, the old one first), then removes the old
-folder's files. All of it happens under an OS file lock beside the output folder
-(``.rrp-<key>.lock``, :func:`fcntl.flock`): a second run into the same folder waits, and
-says so. Under the lock, a run first finishes what a killed run left: a folder moved aside
-but not yet replaced is put back, and staging and old folders are removed.
+that is missing, two renames of whole folders, the old one first, recorded beforehand in
+``.rrp-<key>.swap``), then removes the old folder's files. All of it happens under an OS
+file lock beside the output folder (``.rrp-<key>.lock``, :func:`fcntl.flock`, a file the
+run creates, never through a symbolic link): a second run into the same folder waits, and
+says so. Under the lock, a run first finishes what a killed run left: the old folder that
+the journal records as moved aside, if its replacement never came, is put back (no other
+folder ever is), and staging and old folders are removed.
 
 Nothing a run did not write is deleted: an existing output folder is replaced only when it
 is empty, or when every entry in it is a file that an earlier run listed in its
 ``summary.json`` (or one of the names a run writes); otherwise the run stops with one line
-before touching anything.
+before touching anything (:func:`check_output_folder` tells so up front, reading only).
+A run does not replace the folder the user works in: the current working folder and its
+parents are refused.
 """
 
 from __future__ import annotations
@@ -47,7 +51,9 @@ if TYPE_CHECKING:
 __all__ = [
     "LOCK_WAIT_S",
     "MANIFEST",
+    "MANIFEST_MAX_BYTES",
     "InterruptedAfterWriting",
+    "check_output_folder",
     "check_output_path",
     "staged_output",
     "write_reactions_csv",
@@ -108,9 +114,13 @@ def write_reactions_csv(analysis: Analysis, path: Path) -> None:
 
 
 class InterruptedAfterWriting(KeyboardInterrupt):
-    """Ctrl-C (or SIGTERM) arrived while the new output folder was being swapped in.
+    """Ctrl-C arrived while the new output folder was being swapped in.
 
-    The swap was finished first, so the folder holds this run's complete results.
+    The swap was finished first, so the folder holds this run's complete results. SIGTERM
+    is held the same way only when the program installed a Python handler for it; the
+    command line installs none, and needs none: SIGTERM then ends the process at once, and
+    the swap is atomic (a kill at any step leaves the old or the new folder whole, and the
+    next run finishes what was left).
 
     Parameters
     ----------
@@ -128,6 +138,7 @@ def _bad_out(out_dir: Path, expected: str, reason: str) -> InvalidValueError:
 
 
 _WRITABLE = "a folder that can be created and written to"
+_BELOW = "a folder below the current one"
 
 
 def _name_max(folder: Path) -> int:
@@ -139,6 +150,8 @@ def _name_max(folder: Path) -> int:
 
 def check_output_path(out_dir: Path | str) -> Path:
     """Check that ``out_dir`` can be an output folder, without writing anything.
+
+    What the folder holds is not looked at here (:func:`check_output_folder` does that).
 
     Parameters
     ----------
@@ -155,8 +168,10 @@ def check_output_path(out_dir: Path | str) -> Path:
     ------
     InvalidValueError
         If it is a file, under a file, a symbolic link loop or a link to nothing, if its
-        name is longer than the file system allows, or if it (or, when missing, the
-        folder it would be made in) cannot be written to.
+        name is longer than the file system allows, if it is the current working folder or
+        one of its parents (replacing it would pull the folder from under the user's
+        shell), or if it (or, when missing, the folder it would be made in) cannot be
+        written to.
     """
     out_dir = Path(out_dir)
     path = Path(os.path.abspath(out_dir))
@@ -196,10 +211,57 @@ def check_output_path(out_dir: Path | str) -> Path:
     target = parent / path.name
     if path.name in ("", ".", ".."):  # "/" or a path ending in ".."
         raise _bad_out(out_dir, "a folder with a name", "not a file system root")
+    if _holds_cwd(target):
+        raise _bad_out(out_dir, _BELOW, "choose a folder below the current one, e.g. --out out")
     existing = _first_existing(parent)
     for folder in (existing, target) if info is not None else (existing,):
         if not os.access(folder, os.R_OK | os.W_OK | os.X_OK):
             raise _bad_out(out_dir, _WRITABLE, f"{folder} is not writable")
+    return target
+
+
+def _holds_cwd(target: Path) -> bool:
+    """Whether ``target`` (resolved) is the current working folder or one of its parents."""
+    try:
+        cwd = Path(os.path.realpath(os.getcwd()))
+    except OSError:  # the working folder was removed: nothing to pull from under it
+        return False
+    return target == cwd or target in cwd.parents
+
+
+def check_output_folder(out_dir: Path | str, *, known: Collection[str] = ()) -> Path:
+    """Check, reading only, that a run may replace what ``out_dir`` holds.
+
+    The rule of :func:`staged_output`'s swap, so that a run can stop in one line before a
+    long analysis rather than after it: the folder is missing, empty, or an earlier run's
+    (every entry a plain file listed in its ``summary.json`` or named in ``known``).
+    Where a killed run left the folder moved aside, that folder is checked, since the
+    next run puts it back first.
+
+    Parameters
+    ----------
+    out_dir
+        The output folder as given (``--out``).
+    known
+        As for :func:`staged_output`.
+
+    Returns
+    -------
+    Path
+        The absolute folder that will be written (:func:`check_output_path`).
+
+    Raises
+    ------
+    InvalidValueError
+        If :func:`check_output_path` refuses ``out_dir``, or it holds anything no run wrote.
+    """
+    out_dir = Path(out_dir)
+    target = check_output_path(out_dir)
+    folder = target
+    if not os.path.lexists(target):
+        inflight = _in_flight(target.parent, target)
+        folder = inflight if inflight is not None else target
+    _previous_outputs(folder, out_dir, known)
     return target
 
 
@@ -236,25 +298,73 @@ def _after(step: str) -> None:
     """Called after each step of the swap (the tests kill the process here)."""
 
 
+_NOFOLLOW = getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0)
+_NONBLOCK = getattr(os, "O_NONBLOCK", 0)  # a FIFO planted at a path must not hang the open
+_PID_BYTES = 32  # a lock file holds a process id and a newline, nothing more
+
+
 def _lock_holder(fd: int) -> str:
     with contextlib.suppress(OSError):
-        text = os.pread(fd, 32, 0).decode("ascii", "replace").strip()
+        text = os.pread(fd, _PID_BYTES, 0).decode("ascii", "replace").strip()
         if text.isdigit():
             return f" (process {text})"
     return ""
 
 
-def _open_lock(path: Path) -> int:
+def _bad_lock(out_dir: Path, lock: Path, reason: str) -> InvalidValueError:
+    return _bad_out(out_dir, "a folder whose lock file rrp-pin can use", f"{lock} {reason}")
+
+
+def _open_lock(lock: Path, out_dir: Path) -> tuple[int, bool] | None:
+    """Open the lock file: ``(descriptor, created)``, or ``None`` if it just went away.
+
+    A new one is created (never through a symbolic link). An existing one is opened
+    read-only, which locks as well, and only if it is a plain file of this user with one
+    name and nothing in it but a process id: a lock file a killed run left. It is never
+    written to.
+
+    Raises
+    ------
+    InvalidValueError
+        If the lock path is anything else (a link, a folder, someone else's file, a file
+        with content), or cannot be created.
+    """
     try:
-        return os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o666)
-    except PermissionError:  # someone else's lock file: a read-only descriptor locks too
-        return os.open(path, os.O_RDONLY | os.O_CLOEXEC)
+        return os.open(lock, os.O_RDWR | os.O_CREAT | os.O_EXCL | _NOFOLLOW, 0o666), True
+    except FileExistsError:
+        pass
+    except OSError as error:  # e.g. a read-only file system, which root cannot write either
+        raise _bad_out(out_dir, _WRITABLE, f"{lock.parent}: {error.strerror}") from None
+    try:
+        fd = os.open(lock, os.O_RDONLY | _NOFOLLOW | _NONBLOCK)
+    except FileNotFoundError:
+        return None
+    except OSError as error:
+        if error.errno == errno.ELOOP or os.path.islink(lock):
+            raise _bad_lock(out_dir, lock, "is a symbolic link; remove it") from None
+        raise _bad_lock(out_dir, lock, f"cannot be opened ({error.strerror})") from None
+    try:
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode):
+            raise _bad_lock(out_dir, lock, "is not a plain file; remove it")
+        if hasattr(os, "geteuid") and info.st_uid != os.geteuid():
+            reason = f"belongs to another user (uid {info.st_uid}); choose another --out"
+            raise _bad_lock(out_dir, lock, reason)
+        if info.st_nlink != 1:
+            raise _bad_lock(out_dir, lock, "has other names (hard links); remove it")
+        text = os.pread(fd, _PID_BYTES + 1, 0)
+        if len(text) > _PID_BYTES or not (text.strip() == b"" or text.strip().isdigit()):
+            raise _bad_lock(out_dir, lock, "holds more than a process id; remove it")
+    except BaseException:
+        os.close(fd)
+        raise
+    return fd, False
 
 
 def _is_same_file(fd: int, path: Path) -> bool:
     """Whether ``path`` still names the file open at ``fd`` (a finished run unlinks it)."""
     try:
-        named = os.stat(path)
+        named = os.lstat(path)
     except FileNotFoundError:
         return False
     held = os.fstat(fd)
@@ -263,14 +373,19 @@ def _is_same_file(fd: int, path: Path) -> bool:
 
 @contextlib.contextmanager
 def _locked(lock: Path, out_dir: Path, wait_s: float, say: Callable[[str], None]) -> Iterator[None]:
-    """Hold the output folder's lock; wait up to ``wait_s`` for another run to let it go."""
+    """Hold the output folder's lock; wait up to ``wait_s`` for another run to let it go.
+
+    The lock is always held on a file this run created, and only that file gets this
+    run's process id: a lock file a killed run left is locked, then removed, and a new
+    one made (a run waiting on the old one sees it gone and comes to the new one).
+    """
     deadline = time.monotonic() + wait_s
     told = False
     while True:
-        try:
-            fd = _open_lock(lock)
-        except OSError as error:  # e.g. a read-only file system, which root cannot write either
-            raise _bad_out(out_dir, _WRITABLE, f"{lock.parent}: {error.strerror}") from None
+        opened = _open_lock(lock, out_dir)
+        if opened is None:
+            continue
+        fd, created = opened
         try:
             while True:
                 try:
@@ -291,19 +406,21 @@ def _locked(lock: Path, out_dir: Path, wait_s: float, say: Callable[[str], None]
                         told = True
                     time.sleep(0.05)
             if _is_same_file(fd, lock):
-                break
+                if created:
+                    break
+                os.unlink(lock)  # a killed run's: gone while locked, as at the end of a run
         except BaseException:
             os.close(fd)
             raise
         os.close(fd)  # the lock file was removed by the run that held it: lock the new one
     try:
         with contextlib.suppress(OSError):
-            os.ftruncate(fd, 0)
-            os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+            os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)  # a file this run created
         yield
     finally:
         with contextlib.suppress(OSError):
-            os.unlink(lock)  # while still holding it: a waiting run then locks a new file
+            if _is_same_file(fd, lock):
+                os.unlink(lock)  # while still holding it: a waiting run then locks a new file
         os.close(fd)
 
 
@@ -315,14 +432,41 @@ def _not_ours(out_dir: Path, reason: str) -> InvalidValueError:
     )
 
 
-def _manifest(folder: Path) -> set[str] | None:
-    """The names the run that wrote ``folder`` listed in its ``summary.json``, if any."""
-    path = folder / MANIFEST
+MANIFEST_MAX_BYTES = 1 << 20
+"""The largest ``summary.json`` taken for a run's: a larger one is no run's [bytes]."""
+
+
+def _read_small(path: Path, limit: int) -> bytes | None:
+    """The bytes of the plain file ``path`` (no link followed), if it has at most ``limit``."""
     try:
-        if not stat.S_ISREG(os.lstat(path).st_mode):
+        fd = os.open(path, os.O_RDONLY | _NOFOLLOW | _NONBLOCK)
+    except OSError:
+        return None
+    try:
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode) or info.st_size > limit:
             return None
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError):
+        with os.fdopen(os.dup(fd), "rb") as stream:
+            data = stream.read(limit + 1)
+    except OSError:
+        return None
+    finally:
+        os.close(fd)
+    return data if len(data) <= limit else None
+
+
+def _manifest(folder: Path) -> set[str] | None:
+    """The names the run that wrote ``folder`` listed in its ``summary.json``, if any.
+
+    ``None`` when it is missing, not a plain file, larger than :data:`MANIFEST_MAX_BYTES`,
+    or not a JSON object whose ``"files"`` is a list of names.
+    """
+    data = _read_small(folder / MANIFEST, MANIFEST_MAX_BYTES)
+    if data is None:
+        return None
+    try:
+        data = json.loads(data.decode("utf-8"))
+    except (ValueError, RecursionError):
         return None
     files = data.get("files") if isinstance(data, dict) else None
     if not isinstance(files, list) or not all(isinstance(name, str) for name in files):
@@ -366,23 +510,40 @@ def _previous_outputs(target: Path, out_dir: Path, known: Collection[str]) -> li
     return sorted(entries, key=lambda name: name == MANIFEST)
 
 
-def _remove_outputs(folder: Path, names: Collection[str]) -> bool:
+def _remove_outputs(folder: Path, names: Collection[str]) -> str | None:
     """Remove ``names`` (plain files) from ``folder``, then the folder if that empties it.
 
-    Returns whether the folder is gone; one that holds anything else is kept.
+    Returns ``None`` when the folder is gone, else why it was kept, one line: a file that
+    could not be removed (and the system's reason), or what else it holds.
     """
+    failed = ""
     for name in names:
-        with contextlib.suppress(FileNotFoundError, IsADirectoryError, PermissionError):
+        if failed and name == MANIFEST:  # kept, so that the next run can finish the removal
+            continue
+        try:
             os.unlink(folder / name)
+        except (FileNotFoundError, IsADirectoryError):
+            pass
+        except OSError as error:  # PermissionError, EROFS, EBUSY...
+            failed = failed or f"its {name} could not be removed ({error.strerror})"
         _after(f"removed {name}")
     try:
         os.rmdir(folder)
     except FileNotFoundError:
-        return True
-    except OSError:
-        return False
+        return None
+    except OSError as error:
+        if failed:
+            return failed
+        try:
+            left = sorted(os.listdir(folder))
+        except OSError:
+            left = []
+        if not left:
+            return f"it could not be removed ({error.strerror})"
+        more = f" and {len(left) - 1} more" if len(left) > 1 else ""
+        return f"it holds {left[0]}{more}, which no run of rrp-pin wrote"
     _after("removed the old folder")
-    return True
+    return None
 
 
 def _exchange(first: Path, second: Path) -> bool:
@@ -407,7 +568,11 @@ def _exchange(first: Path, second: Path) -> bool:
 
 @contextlib.contextmanager
 def _signals_held() -> Iterator[list[int]]:
-    """Hold Ctrl-C and SIGTERM while the folders are swapped; list what arrived."""
+    """Hold Ctrl-C (and SIGTERM, if it has a Python handler) during the swap; list arrivals.
+
+    Only signals with a Python handler can be held: Ctrl-C's default one, and SIGTERM's
+    where a program installed one (the command line does not; the swap is atomic anyway).
+    """
     arrived: list[int] = []
     if threading.current_thread() is not threading.main_thread():
         yield arrived
@@ -415,7 +580,7 @@ def _signals_held() -> Iterator[list[int]]:
     previous = {}
     for number in (signal.SIGINT, signal.SIGTERM):
         handler = signal.getsignal(number)
-        if callable(handler):  # a Python handler (Ctrl-C's, or the command line's SIGTERM)
+        if callable(handler):  # a Python handler: Ctrl-C's, or one the program installed
             previous[number] = signal.signal(number, lambda n, _: arrived.append(n))
     try:
         yield arrived
@@ -424,36 +589,126 @@ def _signals_held() -> Iterator[list[int]]:
             signal.signal(number, handler)
 
 
+def _journal(parent: Path, target: Path) -> Path:
+    """The file that names the old folder moved aside while the new one is not yet in."""
+    return parent / f"{_key(target.name)}.swap"
+
+
+def _journal_entry(journal: Path, key: str) -> tuple[str, str] | None:
+    """The old folder and the staging folder a swap in flight recorded, if any (read only)."""
+    data = _read_small(journal, 4096)
+    lines = (data or b"").decode("utf-8", "replace").splitlines()
+    if len(lines) != 2:
+        return None
+    old, stage = lines
+    for name, kind in ((old, ".old-"), (stage, ".stage-")):
+        if not (name.startswith(key + kind) and name[len(key + kind) :].isdigit()):
+            return None
+    return old, stage
+
+
+def _is_folder(path: Path) -> bool:
+    try:
+        return stat.S_ISDIR(os.lstat(path).st_mode)
+    except OSError:
+        return False
+
+
+def _in_flight(parent: Path, target: Path) -> Path | None:
+    """The old folder to put back in ``target``'s place, if a killed swap left one.
+
+    Only the one the swap recorded, and only while its new folder had not come in yet
+    (its staging folder is still there): an output folder missing otherwise was removed
+    by the user, and stays so.
+    """
+    entry = _journal_entry(_journal(parent, target), _key(target.name))
+    if entry is None:
+        return None
+    old, stage = (parent / name for name in entry)
+    return old if _is_folder(old) and _is_folder(stage) else None
+
+
+def _record(journal: Path, old: Path, staging: Path) -> None:
+    """Write the journal of a swap by two renames (before the first), on disk."""
+    fd = os.open(journal, os.O_WRONLY | os.O_CREAT | os.O_EXCL | _NOFOLLOW, 0o666)
+    try:
+        os.write(fd, f"{old.name}\n{staging.name}\n".encode())
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def _forget(journal: Path) -> None:
+    with contextlib.suppress(FileNotFoundError):
+        os.unlink(journal)
+
+
+def _only_ours(folder: Path, known: Collection[str]) -> list[str] | None:
+    """The entries of ``folder`` if all are plain files named as rrp-pin names its files."""
+    ours = {*known, MANIFEST}
+    try:
+        entries = os.listdir(folder)
+        if all(n in ours and stat.S_ISREG(os.lstat(folder / n).st_mode) for n in entries):
+            return entries
+    except OSError:
+        pass
+    return None
+
+
 def _recover(
-    parent: Path, target: Path, known: Collection[str], say: Callable[[str], None]
+    parent: Path,
+    target: Path,
+    out_dir: Path,
+    known: Collection[str],
+    say: Callable[[str], None],
 ) -> None:
     """Finish what a killed run left beside ``target`` (the caller holds the lock).
 
-    A folder moved aside whose replacement never came is put back; staging folders are
-    removed; old folders lose the files their run listed, and go when that empties them.
-    Staging folders of rrp-pin before the lock (``.<name>.staging-XXXXXXXX``) go too.
+    The old folder a swap recorded as moved aside is put back if its replacement never
+    came (no other folder is ever put back); staging folders are removed; old folders
+    lose the files their run listed, and go when that empties them. A staging folder of
+    rrp-pin before the lock (``.<name>.staging-XXXXXXXX``) goes only if it holds nothing
+    but plain files named as rrp-pin's (``known``, ``summary.json``); any other is
+    someone's own, and is left as it is.
+
+    Raises
+    ------
+    InvalidValueError
+        If the journal's path is taken by something that is not a file.
     """
     key = _key(target.name)
+    journal = _journal(parent, target)
+    if os.path.lexists(journal):
+        if _is_folder(journal):
+            reason = f"{journal} is a folder, which rrp-pin did not make; remove it"
+            raise _bad_out(out_dir, "a folder whose swap journal rrp-pin can use", reason)
+        inflight = _in_flight(parent, target)
+        if inflight is not None and not os.path.lexists(target):
+            os.rename(inflight, target)  # killed between the two renames: the old one back
+        _forget(journal)
     legacy = f".{target.name}.staging-"
-    stages, olds = [], []
+    stages, legacies, olds = [], [], []
     with os.scandir(parent) as entries:
         for entry in entries:
             if not entry.is_dir(follow_symlinks=False):
                 continue
-            if entry.name.startswith(key + ".stage-") or (
-                entry.name.startswith(legacy) and len(entry.name) == len(legacy) + 8
-            ):
+            if entry.name.startswith(key + ".stage-"):
                 stages.append(Path(entry.path))
+            elif entry.name.startswith(legacy) and len(entry.name) == len(legacy) + 8:
+                legacies.append(Path(entry.path))
             elif entry.name.startswith(key + ".old-"):
                 olds.append(Path(entry.path))
-    if olds and not os.path.lexists(target):
-        os.rename(olds.pop(0), target)  # killed between the two renames: the old one back
     for stage in stages:
         shutil.rmtree(stage, ignore_errors=True)
-    for old in olds:
+    for folder in legacies:
+        names = _only_ours(folder, known)
+        if names is not None:
+            _remove_outputs(folder, names)
+    for old in sorted(olds):
         names = [*sorted(((_manifest(old) or set()) | set(known)) - {MANIFEST}), MANIFEST]
-        if not _remove_outputs(old, names):
-            say(f"note: kept {old}: it holds files no run of rrp-pin wrote")
+        kept = _remove_outputs(old, names)
+        if kept is not None:
+            say(f"note: kept {old}: {kept}")
 
 
 @contextlib.contextmanager
@@ -495,10 +750,12 @@ def staged_output(
     ------
     InvalidValueError
         If ``out_dir`` cannot be an output folder (:func:`check_output_path`), holds
-        anything no run wrote, or another run keeps writing into it for ``wait_s``.
+        anything no run wrote (:func:`check_output_folder`), its lock file is not one
+        rrp-pin can use (a link, someone else's, a file with content), or another run keeps
+        writing into it for ``wait_s``.
     InterruptedAfterWriting
-        If Ctrl-C (or SIGTERM, when it has a Python handler) came during the swap, which
-        was finished first.
+        If Ctrl-C (or SIGTERM, when the program gave it a Python handler; the command line
+        does not) came during the swap, which was finished first.
     """
     out_dir = Path(out_dir)
     say = say or (lambda line: print(line, file=sys.stderr))
@@ -511,7 +768,7 @@ def staged_output(
     key = _key(target.name)
     with _locked(parent / f"{key}.lock", out_dir, wait_s, say):
         _after("locked")
-        _recover(parent, target, known, say)
+        _recover(parent, target, out_dir, known, say)
         _after("recovered")
         previous = _previous_outputs(target, out_dir, known)
         staging = parent / f"{key}.stage-{os.getpid()}"
@@ -523,7 +780,8 @@ def staged_output(
             with _signals_held() as arrived:
                 previous = _previous_outputs(target, out_dir, known)  # the user may have meddled
                 swapping = True
-                _swap(staging, target, previous, parent / f"{key}.old-{os.getpid()}", say)
+                old = parent / f"{key}.old-{os.getpid()}"
+                _swap(staging, target, previous, old, _journal(parent, target), say)
             if arrived:
                 raise InterruptedAfterWriting(out_dir)
         finally:
@@ -536,20 +794,30 @@ def _swap(
     target: Path,
     previous: list[str] | None,
     old: Path,
+    journal: Path,
     say: Callable[[str], None],
 ) -> None:
     """Put ``staging`` in the place of ``target``; remove what was there.
 
-    If the first move fails, nothing has moved, and ``staging`` is removed.
+    Where the folders cannot be exchanged in one step, ``journal`` names the old folder
+    and ``staging`` before the first of the two renames, and goes once the new folder is
+    in: a killed run's old folder is put back only from it. If the first move fails,
+    nothing has moved, and ``staging`` is removed.
     """
+    recorded = False
     try:
         if previous is None:
             os.rename(staging, target)
         else:
             exchanged = _exchange(staging, target)
             if not exchanged:
+                _record(journal, old, staging)
+                recorded = True
+                _after("recorded the old folder")
                 os.rename(target, old)
     except BaseException:
+        if recorded:
+            _forget(journal)
         shutil.rmtree(staging, ignore_errors=True)
         raise
     if previous is None:
@@ -564,9 +832,12 @@ def _swap(
         try:
             os.rename(staging, target)
         except BaseException:
-            os.rename(old, target)
+            os.rename(old, target)  # if this fails too, the journal puts it back next time
+            _forget(journal)
             shutil.rmtree(staging, ignore_errors=True)
             raise
+        _forget(journal)
         _after("moved the new folder in")
-    if not _remove_outputs(old, previous):
-        say(f"note: kept {old}: it holds files no run of rrp-pin wrote")
+    kept = _remove_outputs(old, previous)
+    if kept is not None:
+        say(f"note: kept {old}: {kept}")

@@ -13,7 +13,13 @@ import numpy as np
 import pytest
 
 import rrp_pin
-from rrp_pin.outputs.files import check_output_path, staged_output, write_reactions_csv
+from rrp_pin.outputs import files
+from rrp_pin.outputs.files import (
+    check_output_folder,
+    check_output_path,
+    staged_output,
+    write_reactions_csv,
+)
 
 
 @pytest.fixture(scope="module")
@@ -346,3 +352,151 @@ def test_a_mount_point_is_not_replaced():
     assert str(raised.value) == (
         "--out = '/proc': expected a folder that is not a mount point (give one inside it)"
     )
+
+
+def _lock(out: Path) -> Path:
+    return out.parent / f"{files._key(out.name)}.lock"
+
+
+def _symlink_lock(lock: Path, victim: Path) -> None:
+    lock.symlink_to(victim)
+
+
+def _hard_link_lock(lock: Path, victim: Path) -> None:
+    os.link(victim, lock)
+
+
+def _someone_elses_lock(lock: Path, victim: Path) -> None:
+    lock.write_text("123\n")
+    os.chown(lock, 54321, 54321)
+
+
+def _lock_with_content(lock: Path, victim: Path) -> None:
+    lock.write_text("not a process id\n")
+
+
+def _folder_as_lock(lock: Path, victim: Path) -> None:
+    lock.mkdir()
+
+
+BAD_LOCKS = {
+    "a symbolic link": (_symlink_lock, "is a symbolic link; remove it"),
+    "a hard link": (_hard_link_lock, "has other names (hard links); remove it"),
+    "someone else's": (
+        _someone_elses_lock,
+        "belongs to another user (uid 54321); choose another --out",
+    ),
+    "a file with content": (_lock_with_content, "holds more than a process id; remove it"),
+    "a folder": (_folder_as_lock, "is not a plain file; remove it"),
+}
+
+
+@pytest.mark.parametrize(("plant", "reason"), BAD_LOCKS.values(), ids=BAD_LOCKS.keys())
+def test_a_lock_path_that_is_not_a_lock_file_of_ours_is_refused_and_left_alone(
+    tmp_path, monkeypatch, plant, reason
+):
+    if plant is _someone_elses_lock and os.geteuid() != 0:
+        pytest.skip("only root can give a file to another user")
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "out"
+    earlier_run(out, {"reactions.csv": "old"})
+    victim = tmp_path / "victim.txt"
+    victim.write_text("precious")
+    plant(_lock(out), victim)
+    before = digest(tmp_path)
+    with (
+        pytest.raises(rrp_pin.InvalidValueError) as raised,
+        staged_output("out"),
+    ):
+        pytest.fail("the body ran")
+    assert type(raised.value) is rrp_pin.InvalidValueError
+    assert str(raised.value) == (
+        f"--out = 'out': expected a folder whose lock file rrp-pin can use ({_lock(out)} {reason})"
+    )
+    assert digest(tmp_path) == before
+    assert victim.read_text() == "precious"
+
+
+def test_a_lock_file_a_killed_run_left_is_used_then_removed(tmp_path):
+    out = tmp_path / "out"
+    earlier_run(out, {"reactions.csv": "old"})
+    _lock(out).write_text("99999999\n")  # a killed run's: its process id only
+    seen = []
+    with staged_output(out) as staging:
+        seen.append(_lock(out).read_text())
+        (staging / "reactions.csv").write_text("new")
+    assert seen == [f"{os.getpid()}\n"]  # a new lock file, this run's
+    assert (out / "reactions.csv").read_text() == "new"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def test_a_summary_over_one_mib_is_not_a_runs(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "reactions.csv").write_text("someone's")
+    padding = " " * files.MANIFEST_MAX_BYTES
+    (out / "summary.json").write_text(
+        json.dumps({"files": ["reactions.csv", "summary.json"]}) + padding
+    )
+    before = digest(tmp_path)
+    with pytest.raises(rrp_pin.InvalidValueError) as raised, staged_output("out"):
+        pytest.fail("the body ran")
+    assert str(raised.value) == (
+        "--out = 'out': expected a new or empty folder, or the output folder of an earlier run "
+        "(its summary.json is not one that a run of rrp-pin wrote; move it out of the folder "
+        "or choose another --out)"
+    )
+    assert digest(tmp_path) == before
+    (out / "summary.json").write_text(json.dumps({"files": ["reactions.csv", "summary.json"]}))
+    assert check_output_folder("out") == out  # the same file, small: an earlier run's
+
+
+@pytest.mark.parametrize(("make", "reason"), REFUSED.values(), ids=REFUSED.keys())
+def test_the_folder_check_up_front_refuses_what_the_swap_refuses_reading_only(
+    tmp_path, monkeypatch, make, reason
+):
+    monkeypatch.chdir(tmp_path)
+    make(tmp_path / "out")
+    before = digest(tmp_path)
+    with pytest.raises(rrp_pin.InvalidValueError) as raised:
+        check_output_folder("out", known=["report.md"])
+    assert type(raised.value) is rrp_pin.InvalidValueError
+    assert str(raised.value) == (
+        "--out = 'out': expected a new or empty folder, or the output folder of an earlier "
+        f"run ({reason}; move it out of the folder or choose another --out)"
+    )
+    assert digest(tmp_path) == before
+
+
+def test_the_folder_check_up_front_accepts_what_the_swap_accepts(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert check_output_folder("missing/out") == tmp_path / "missing" / "out"
+    (tmp_path / "empty").mkdir()
+    assert check_output_folder("empty") == tmp_path / "empty"
+    earlier_run(tmp_path / "earlier", {"reactions.csv": "old"})
+    (tmp_path / "earlier" / "envelope.png").write_text("unlisted, of rrp-pin before 23")
+    assert check_output_folder("earlier", known=["envelope.png"]) == tmp_path / "earlier"
+    with pytest.raises(rrp_pin.InvalidValueError, match=r"it holds envelope\.png, which no run"):
+        check_output_folder("earlier")
+    with pytest.raises(rrp_pin.InvalidValueError, match=r"expected a folder \(this is a file\)"):
+        check_output_folder("earlier/reactions.csv")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["earlier", "empty"]
+
+
+@pytest.mark.parametrize("given", [".", "..", "work", "../..", "{cwd}", "{parent}"])
+def test_the_current_folder_and_its_parents_are_refused(tmp_path, monkeypatch, given):
+    work = tmp_path / "project" / "work"
+    work.mkdir(parents=True)
+    (work / "work").symlink_to(work)  # a link to the current folder
+    monkeypatch.chdir(work)
+    given = given.format(cwd=work, parent=work.parent)
+    with pytest.raises(rrp_pin.InvalidValueError) as raised:
+        check_output_path(given)
+    assert type(raised.value) is rrp_pin.InvalidValueError
+    assert str(raised.value) == (
+        f"--out = {given!r}: expected a folder below the current one (choose a folder below "
+        "the current one, e.g. --out out)"
+    )
+    assert check_output_path("out") == work / "out"
+    assert check_output_path("../sibling") == work.parent / "sibling"

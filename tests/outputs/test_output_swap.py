@@ -13,6 +13,7 @@ import ctypes
 import io
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -89,8 +90,8 @@ def state(out: Path) -> str:
     return f"mixed: {sorted(found.items())}"
 
 
-def in_process_run(out: Path, tag: str) -> None:
-    with files.staged_output(out, wait_s=5) as staging:
+def in_process_run(out: Path, tag: str, **options) -> None:
+    with files.staged_output(out, wait_s=5, **options) as staging:
         for name in NEW:
             (staging / name).write_text(f"{tag} {name}")
         (staging / "summary.json").write_text(
@@ -118,7 +119,13 @@ WRITING = ["locked", "recovered", *(f"wrote {name}" for name in NEW), "staged"]
 REMOVING = [*(f"removed {name}" for name in OLD), "removed summary.json", "removed the old folder"]
 SWAPS = {
     "exchange": [*WRITING, "exchanged", "renamed the old folder", *REMOVING],
-    "renames": [*WRITING, "moved the old folder aside", "moved the new folder in", *REMOVING],
+    "renames": [
+        *WRITING,
+        "recorded the old folder",
+        "moved the old folder aside",
+        "moved the new folder in",
+        *REMOVING,
+    ],
     "new folder": [*WRITING, "renamed"],
 }
 
@@ -183,7 +190,7 @@ def test_a_run_killed_while_writing_leaves_the_old_folder_and_its_staging_goes_n
     left = sorted(p.name for p in out.parent.iterdir())
     assert len(left) == 4, left  # the legacy staging, the lock file, the staging
     assert left[-1] == "out"
-    in_process_run(out, "next")
+    in_process_run(out, "next", known=["reactions.csv"])  # the names a run writes
     assert state(out) == "next"
     assert sorted(p.name for p in out.parent.iterdir()) == ["out"]
 
@@ -402,3 +409,211 @@ def test_a_swap_whose_first_move_fails_leaves_the_old_folder_and_no_staging(tmp_
         in_process_run(out, "new")
     assert state(out) == "old"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def digest(folder: Path) -> dict[str, str]:
+    """Every entry under ``folder`` and its content (links as links)."""
+    found = {}
+    for path in sorted(folder.rglob("*")):
+        name = str(path.relative_to(folder))
+        if path.is_symlink():
+            found[name] = "-> " + os.readlink(path)
+        elif path.is_file():
+            found[name] = path.read_text()
+        else:
+            found[name] = "folder"
+    return found
+
+
+def _old_folder(out: Path, number: int, tag: str, names=OLD) -> Path:
+    """An old folder as a swap leaves it beside ``out`` (``.rrp-<key>.old-<number>``)."""
+    old = out.parent / f"{files._key(out.name)}.old-{number}"
+    earlier_run(old, tag, names)
+    return old
+
+
+def _recover_only(out: Path, monkeypatch, known=()) -> list[str]:
+    """Run up to the end of the recovery (then stop); the notes it gave."""
+
+    def stop_after_recovery(done: str) -> None:
+        if done == "recovered":
+            raise _StopHereError
+
+    said: list[str] = []
+    monkeypatch.setattr(files, "_after", stop_after_recovery)
+    with pytest.raises(_StopHereError), files.staged_output(out, known=known, say=said.append):
+        pass
+    monkeypatch.undo()
+    return said
+
+
+def test_a_legacy_staging_folder_holding_a_users_files_is_left_and_one_of_ours_goes(
+    tmp_path, monkeypatch
+):
+    out = tmp_path / "out"
+    earlier_run(out)
+    thesis = tmp_path / ".out.staging-mythesis"  # eight characters, as mkdtemp's were
+    (thesis / "chapters").mkdir(parents=True)
+    (thesis / "thesis.tex").write_text("mine")
+    (thesis / "reactions.csv").write_text("mine too")
+    (thesis / "chapters" / "one.tex").write_text("mine")
+    nested = tmp_path / ".out.staging-abcdefgh"  # rrp-pin's names, but one is a folder
+    (nested / "report.md").mkdir(parents=True)
+    linked = tmp_path / ".out.staging-linked12"  # rrp-pin's name, but a link
+    linked.mkdir()
+    (linked / "reactions.csv").symlink_to(thesis / "thesis.tex")
+    ours = tmp_path / ".out.staging-k2j4h5g6"  # what rrp-pin before issue 23 left
+    ours.mkdir()
+    (ours / "reactions.csv").write_text("half")
+    (ours / "report.md").write_text("half")
+    empty = tmp_path / ".out.staging-zzzzzzzz"
+    empty.mkdir()
+    before = {name: digest(tmp_path / name) for name in (thesis, nested, linked)}
+    assert _recover_only(out, monkeypatch, known=OLD) == []
+    assert {name: digest(tmp_path / name) for name in (thesis, nested, linked)} == before
+    assert not ours.exists()
+    assert not empty.exists()
+    assert state(out) == "old"
+
+
+def test_a_kept_old_folder_is_never_put_back_in_place_of_a_missing_output_folder(
+    tmp_path, monkeypatch
+):
+    out = tmp_path / "out"
+    kept = _old_folder(out, 1234, "old")
+    for name in OLD:  # what a swap left after removing its files: the user's one only
+        (kept / name).unlink()
+    (kept / "summary.json").unlink()
+    (kept / "notes.txt").write_text("mine")
+    assert _recover_only(out, monkeypatch) == [
+        f"note: kept {kept}: it holds notes.txt, which no run of rrp-pin wrote"
+    ]
+    assert not out.exists()
+    assert digest(kept) == {"notes.txt": "mine"}
+    in_process_run(out, "new")
+    assert state(out) == "new"
+    assert digest(kept) == {"notes.txt": "mine"}
+
+
+def test_an_output_folder_the_user_removed_stays_removed_when_a_run_fails(tmp_path):
+    out = tmp_path / "out"
+    old = _old_folder(out, 1234, "old")  # a finished swap's old folder, then out/ removed
+
+    def failing_run() -> None:
+        with files.staged_output(out) as staging:
+            (staging / "reactions.csv").write_text("half")
+            raise RuntimeError("boom")
+
+    with pytest.raises(RuntimeError, match="boom"):
+        failing_run()
+    assert not out.exists()
+    assert not old.exists()  # its files were rrp-pin's: removed, as from any old folder
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def _kept_folder(out: Path, number: int) -> Path:
+    """An old folder whose run removed its own files but had to keep the user's."""
+    kept = out.parent / f"{files._key(out.name)}.old-{number}"
+    kept.mkdir()
+    (kept / "notes.txt").write_text(f"mine {number}")
+    return kept
+
+
+def test_only_the_old_folder_the_swap_recorded_is_put_back(tmp_path, monkeypatch):
+    out = tmp_path / "case" / "out"
+    earlier_run(out)
+    kept = [_kept_folder(out, number) for number in (1, 2, 3)]
+    run = child(
+        out, "new", die_at="moved the old folder aside", mode="renames", stderr=subprocess.DEVNULL
+    )
+    run.communicate(timeout=60)
+    assert run.returncode == 9
+    assert state(out) == "missing"
+    kept += [_kept_folder(out, number) for number in (4, 5, 6)]  # before and after it
+    assert _recover_only(out, monkeypatch) == [
+        f"note: kept {folder}: it holds notes.txt, which no run of rrp-pin wrote" for folder in kept
+    ]
+    assert state(out) == "old"
+    for number, folder in enumerate(kept, 1):
+        assert digest(folder) == {"notes.txt": f"mine {number}"}
+    assert sorted(p.name for p in out.parent.iterdir()) == sorted(
+        [*(folder.name for folder in kept), "out"]
+    )
+
+
+def test_a_recorded_old_folder_whose_new_folder_came_in_is_not_put_back(tmp_path, monkeypatch):
+    out = tmp_path / "case" / "out"
+    earlier_run(out)
+    run = child(out, "new", die_at="moved the old folder aside", mode="renames")
+    run.communicate(timeout=60)
+    assert run.returncode == 9
+    key = files._key("out")
+    (stage,) = out.parent.glob(f"{key}.stage-*")
+    stage.rename(out)  # as if the new folder had come in before the kill...
+    shutil.rmtree(out)  # ...and the user then removed it on purpose
+    assert (out.parent / f"{key}.swap").is_file()
+    assert files.check_output_folder(out) == out  # missing: nothing to check
+    assert _recover_only(out, monkeypatch) == []
+    assert not out.exists()
+    assert sorted(p.name for p in out.parent.iterdir()) == []
+
+
+def test_a_file_that_cannot_be_removed_is_named_in_the_note(tmp_path, monkeypatch):
+    out = tmp_path / "out"
+    earlier_run(out)
+    old = out.parent / f"{files._key('out')}.old-{os.getpid()}"
+    real_unlink = os.unlink
+
+    def unlink(path, *args, **kwargs):
+        if Path(path) == old / "scene.png":
+            raise PermissionError(13, "Permission denied", str(path))
+        return real_unlink(path, *args, **kwargs)
+
+    said: list[str] = []
+    monkeypatch.setattr(os, "unlink", unlink)
+    in_process_run(out, "new", say=said.append)
+    monkeypatch.undo()
+    assert said == [f"note: kept {old}: its scene.png could not be removed (Permission denied)"]
+    assert state(out) == "new"
+    assert sorted(p.name for p in old.iterdir()) == ["scene.png", "summary.json"]
+    in_process_run(out, "next")  # the summary kept lets the next run finish the removal
+    assert state(out) == "next"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def test_the_command_line_installs_no_sigterm_handler_and_the_docs_say_none_is_needed(
+    tmp_path, monkeypatch
+):
+    before = signal.getsignal(signal.SIGTERM)
+    seen = []
+
+    def record(args, *_):
+        seen.append(signal.getsignal(signal.SIGTERM))
+        return 0
+
+    monkeypatch.setattr(cli, "_analyse_and_write", record)
+    assert _command(["--no-still"], tmp_path) == (0, "")
+    assert seen == [before]
+    source = Path(files.__file__).read_text()
+    assert "command line's SIGTERM" not in source
+    assert "the command line installs none" in " ".join(
+        files.InterruptedAfterWriting.__doc__.split()
+    )
+    assert "the command line does not" in " ".join(files.staged_output.__doc__.split())
+
+
+@pytest.mark.parametrize("out", [".", "..", "here", "up"])
+def test_the_command_refuses_to_replace_the_folder_the_shell_is_in(tmp_path, out):
+    work = tmp_path / "project" / "work"
+    work.mkdir(parents=True)
+    (work / "here").symlink_to(work)
+    (work / "up").symlink_to(work.parent)
+    (work / "mine.txt").write_text("mine")
+    status, stderr = _command(["--no-still", "--out", out], work)
+    assert (status, stderr) == (
+        2,
+        f"error: --out = {out!r}: expected a folder below the current one (choose a folder "
+        "below the current one, e.g. --out out)\n",
+    )
+    assert (work / "mine.txt").read_text() == "mine"
+    assert sorted(p.name for p in work.iterdir()) == ["here", "mine.txt", "up"]
