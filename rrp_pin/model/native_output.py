@@ -9,7 +9,9 @@ document Pinocchio is given, the one that was checked.
 urdfdom (inside Pinocchio) writes its parse errors straight to file descriptors 1 and 2,
 past Python's ``sys.stdout``: ``contextlib.redirect_stderr`` cannot stop them. While
 :func:`captured` is active both descriptors point to a temporary file, whose text is
-handed back so that its detail can go into the one line the user sees.
+handed back so that its detail can go into the one line the user sees. The descriptors
+are the process's, so one thread at a time redirects them (:data:`_REDIRECTING`): two at
+once would each save the other's temporary file as "the" stderr and leave it there.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import os
 import re
 import sys
 import tempfile
+import threading
 import xml.etree.ElementTree as ET
 import xml.parsers.expat as expat
 from collections.abc import Iterator
@@ -46,6 +49,19 @@ MAX_ELEMENTS = 200_000
 4 million empty elements would take 6 s to read, 200,000 take 0.3 s."""
 
 
+_REDIRECTING = threading.RLock()
+"""Held while descriptors 1 and 2 point elsewhere (re-entrant: a capture may nest)."""
+
+
+def _fresh_lock_in_child() -> None:
+    """A fork copies the lock as it was, perhaps held by a thread the child does not have."""
+    global _REDIRECTING
+    _REDIRECTING = threading.RLock()
+
+
+os.register_at_fork(after_in_child=_fresh_lock_in_child)
+
+
 class Captured:
     """The text written to descriptors 1 and 2 while :func:`captured` was active."""
 
@@ -60,24 +76,29 @@ class Captured:
 
 @contextlib.contextmanager
 def captured() -> Iterator[Captured]:
-    """Send what native code writes to stdout and stderr into a :class:`Captured`."""
+    """Send what native code writes to stdout and stderr into a :class:`Captured`.
+
+    One thread at a time: another thread's capture waits until this one has put the
+    descriptors back (and what other threads print meanwhile is captured too).
+    """
     result = Captured()
-    for stream in (sys.stdout, sys.stderr):
-        with contextlib.suppress(AttributeError, ValueError):
-            stream.flush()
-    saved = [os.dup(1), os.dup(2)]
-    with tempfile.TemporaryFile(mode="w+b") as sink:
-        try:
-            os.dup2(sink.fileno(), 1)
-            os.dup2(sink.fileno(), 2)
-            yield result
-        finally:
-            os.dup2(saved[0], 1)
-            os.dup2(saved[1], 2)
-            for fd in saved:
-                os.close(fd)
-            sink.seek(0)
-            result.text = sink.read().decode("utf-8", errors="replace")
+    with _REDIRECTING:
+        for stream in (sys.stdout, sys.stderr):
+            with contextlib.suppress(AttributeError, ValueError):
+                stream.flush()
+        saved = [os.dup(1), os.dup(2)]
+        with tempfile.TemporaryFile(mode="w+b") as sink:
+            try:
+                os.dup2(sink.fileno(), 1)
+                os.dup2(sink.fileno(), 2)
+                yield result
+            finally:
+                os.dup2(saved[0], 1)
+                os.dup2(saved[1], 2)
+                for fd in saved:
+                    os.close(fd)
+                sink.seek(0)
+                result.text = sink.read().decode("utf-8", errors="replace")
 
 
 class _RefusedError(Exception):

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import signal
+import threading
 
 import pytest
 
@@ -35,3 +37,29 @@ def test_urdfdoms_detail_reaches_the_one_line_and_nothing_else_is_printed(tmp_pa
     ):
         load_robot(RobotSpec(urdf=str(urdf), tip_frame="b"))
     assert capfd.readouterr() == ("", "")
+
+
+def test_a_child_forked_during_a_capture_can_capture(tmp_path):
+    # The lock is held by a thread the child does not have: the child gets a fresh one.
+    entered, leave = threading.Event(), threading.Event()
+
+    def hold():
+        with native_output.captured():
+            entered.set()
+            leave.wait(10)
+
+    holder = threading.Thread(target=hold)
+    holder.start()
+    entered.wait(10)
+    try:
+        pid = os.fork()
+        if pid == 0:  # the child: exit 0 only if its capture works
+            signal.alarm(10)
+            with native_output.captured() as printed:
+                os.write(2, b"Error: in the child\n")
+            os._exit(0 if printed.first_error() == "in the child" else 3)
+        _, status = os.waitpid(pid, 0)
+    finally:
+        leave.set()
+        holder.join()
+    assert os.waitstatus_to_exitcode(status) == 0
