@@ -325,7 +325,7 @@ def _check_mimic_order(root: ET.Element, source: str) -> None:
         stack += [(child_link, name) for name, child_link in below]
     for joint in joints:
         mimic, name = joint.find("mimic"), joint.get("name", "?")
-        if mimic is None:
+        if mimic is None or joint.get("type") not in _DRIVEN:  # Pinocchio ignores the others'
             continue
         leader = mimic.get("joint", "")
         if leader not in names:

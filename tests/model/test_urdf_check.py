@@ -379,3 +379,12 @@ def test_a_mimic_joint_of_no_joint_is_refused_in_one_line():
         r"the URDF; in a copy of the URDF, name its leader or remove the <mimic> of b$",
     ):
         check_urdf(text, "m.urdf")
+
+
+def test_a_fixed_joint_with_a_mimic_rule_is_not_a_mimic_joint():
+    # Pinocchio ignores <mimic> on a fixed joint (example-robot-data's talos_arm grippers).
+    text = LEADER_AND_MIMIC.format(leader="b", follower="a", parent="base")
+    text = text.replace('<joint name="a" type="revolute">', '<joint name="a" type="fixed">')
+    check_urdf(text, "m.urdf")
+    check_urdf(text.replace('<mimic joint="b"/>', '<mimic joint="q1"/>'), "m.urdf")
+    assert load_robot(RobotSpec(example_robot_data="talos_arm")).model.nv == 7
