@@ -602,18 +602,35 @@ def test_the_command_line_installs_no_sigterm_handler_and_the_docs_say_none_is_n
     assert "the command line does not" in " ".join(files.staged_output.__doc__.split())
 
 
-@pytest.mark.parametrize("out", [".", "..", "here", "up"])
+@pytest.mark.parametrize("out", [".", "{cwd}"])
 def test_the_command_refuses_to_replace_the_folder_the_shell_is_in(tmp_path, out):
     work = tmp_path / "project" / "work"
-    work.mkdir(parents=True)
-    (work / "here").symlink_to(work)
-    (work / "up").symlink_to(work.parent)
-    (work / "mine.txt").write_text("mine")
+    earlier_run(work)  # the shell in an earlier run's folder: replacing it would be allowed
+    out = out.format(cwd=work)
     status, stderr = _command(["--no-still", "--out", out], work)
     assert (status, stderr) == (
         2,
         f"error: --out = {out!r}: expected a folder below the current one (choose a folder "
         "below the current one, e.g. --out out)\n",
     )
-    assert (work / "mine.txt").read_text() == "mine"
-    assert sorted(p.name for p in work.iterdir()) == ["here", "mine.txt", "up"]
+    assert state(work) == "old"
+    assert sorted(p.name for p in work.parent.iterdir()) == ["work"]
+
+
+def test_a_folder_in_the_journals_place_is_refused_and_left_alone(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "out"
+    earlier_run(out)
+    journal = tmp_path / f"{files._key('out')}.swap"
+    journal.mkdir()
+    (journal / "notes.txt").write_text("mine")
+    with pytest.raises(rrp_pin.InvalidValueError) as raised, files.staged_output("out"):
+        pytest.fail("the body ran")
+    assert type(raised.value) is rrp_pin.InvalidValueError
+    assert str(raised.value) == (
+        "--out = 'out': expected a folder whose swap journal rrp-pin can use "
+        f"({journal} is a folder, which rrp-pin did not make; remove it)"
+    )
+    assert (journal / "notes.txt").read_text() == "mine"
+    assert state(out) == "old"
+    assert sorted(p.name for p in tmp_path.iterdir()) == [journal.name, "out"]
