@@ -1,11 +1,16 @@
 """A robot's visual geometry for the scene, which never costs the analysis.
 
 Mesh files are looked up before Pinocchio loads them: ``package://pkg/rest`` in each
-package directory (``<dir>/pkg/rest``) and in the package that holds the URDF (its folder,
-or one or two levels above it, named ``pkg``), other paths relative to the URDF's folder. A
-mesh is read only from inside the URDF's folder, a package directory or that package, after
-symbolic links and ``..`` are resolved, only if it is a regular file, and only up to
-:data:`MAX_MESH_BYTES` a file and :data:`MAX_MESHES_BYTES` in all; at most
+package directory (``<dir>/pkg/rest``) and in the URDF's own package, other paths relative
+to the URDF's folder. The URDF's own package is the folder named ``pkg`` that holds it, as
+ROS lays packages out: its folder itself, or one or two levels above it with a
+``package.xml`` (a ROS package's manifest), so that ``package://tmp/...`` in
+``/tmp/a/b/arm.urdf`` does not make all of ``/tmp`` a package. ``pkg`` is a folder's name
+(not empty, not ``.`` or ``..``) and ``rest`` a relative path without ``..``; any other
+``package://`` path is not read. A mesh is read only from inside the URDF's folder, a
+package directory or that package, after symbolic links and ``..`` are resolved, only if
+it is a regular file, and only up to :data:`MAX_MESH_BYTES` a file and
+:data:`MAX_MESHES_BYTES` in all; at most
 :data:`MAX_VISUALS` visuals are drawn. Pinocchio is given each mesh by its resolved path,
 so it opens the file that was checked. Any other mesh is left out of the visuals (its link
 is drawn without it) with a one-line note saying which file and why; if Pinocchio still
@@ -14,7 +19,7 @@ fails, the scene is drawn without the robot's visuals, again with a note.
 
 from __future__ import annotations
 
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -46,6 +51,18 @@ MAX_VISUALS = 2000
 
 
 _PACKAGE_LEVELS = 2  # pkg/urdf/arm.urdf, pkg/urdf/variant/arm.urdf: no folder further up
+_MANIFEST = "package.xml"  # what makes a folder above the URDF's a ROS package
+
+
+def _package_path(rest: str) -> tuple[str, PurePosixPath] | None:
+    """``package://``'s package and its inner path, or None if either is not one."""
+    package, slash, inside = rest.partition("/")
+    inner = PurePosixPath(inside)
+    if package in ("", ".", "..") or not slash or not inside:
+        return None
+    if inner.is_absolute() or ".." in inner.parts:
+        return None
+    return package, inner
 
 
 class MeshLookup:
@@ -63,25 +80,49 @@ class MeshLookup:
         self.folder = Path(urdf_path).resolve().parent
         self.package_dirs = [Path(d).resolve() for d in package_dirs]
 
-    def _candidates(self, filename: str) -> list[tuple[Path, tuple[Path, ...]]]:
-        """Each place the file may be, with the folders it must stay in (one of them)."""
+    def _candidates(self, filename: str) -> list[tuple[Path, tuple[Path, ...]]] | None:
+        """Each place the file may be, with the folders it must stay in (one of them).
+
+        None for a ``package://`` path that names no package or leaves it.
+        """
         if filename.startswith("package://"):
-            rest = filename.removeprefix("package://")
-            package, _, inside = rest.partition("/")
+            named = _package_path(filename.removeprefix("package://"))
+            if named is None:
+                return None
+            package, inside = named
             near = (self.folder, *self.folder.parents)[: _PACKAGE_LEVELS + 1]
-            own = [a for a in near if a.name == package]
-            return [(d / rest, (d,)) for d in self.package_dirs] + [(a / inside, (a,)) for a in own]
+            own = [
+                a
+                for level, a in enumerate(near)
+                if a.name == package and a.parent != a and (level == 0 or self._manifest(a))
+            ]
+            return [(d / package / inside, (d,)) for d in self.package_dirs] + [
+                (a / inside, (a,)) for a in own
+            ]
         plain = Path(filename.removeprefix("file://"))
         path = plain if plain.is_absolute() else self.folder / plain
         return [(path, (self.folder, *self.package_dirs))]
+
+    @staticmethod
+    def _manifest(folder: Path) -> bool:
+        try:
+            return (folder / _MANIFEST).is_file()
+        except OSError:
+            return False
 
     def locate(self, filename: str) -> tuple[Path | None, str]:
         """The resolved mesh file and "" if it may be read; else None and why not.
 
         The reason completes "mesh <filename> of link <name> ...".
         """
+        candidates = self._candidates(filename)
+        if candidates is None:
+            return None, (
+                "is not package://<package>/<path inside it> (a package's name, a relative "
+                "path without ..), so it is not read; the link is drawn without it"
+            )
         outside = False
-        for candidate, roots in self._candidates(filename):
+        for candidate, roots in candidates:
             try:
                 resolved = candidate.resolve()
             except (OSError, RuntimeError):  # a loop of symbolic links, a name too long

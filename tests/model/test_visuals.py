@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
@@ -24,6 +25,9 @@ endsolid cube
 """
 
 
+MANIFEST = "<package format='3'><name>my_robot</name></package>\n"
+
+
 def _with_mesh(filename: str) -> str:
     visual = f'<visual><geometry><mesh filename="{filename}"/></geometry></visual></link>'
     return ONE_LINK.format(effort=10).replace("</inertial></link>", "</inertial>" + visual, 1)
@@ -32,6 +36,7 @@ def _with_mesh(filename: str) -> str:
 def _ros_layout(root: Path) -> Path:
     """my_robot/urdf/arm.urdf and my_robot/meshes/part.stl, as a ROS package has them."""
     (root / "my_robot" / "urdf").mkdir(parents=True)
+    (root / "my_robot" / "package.xml").write_text(MANIFEST)
     (root / "my_robot" / "meshes").mkdir()
     (root / "my_robot" / "meshes" / "part.stl").write_text(CUBE_STL)
     urdf = root / "my_robot" / "urdf" / "arm.urdf"
@@ -87,8 +92,6 @@ def _robot_at(folder: Path, filename: str, **spec) -> tuple[tuple, tuple[str, ..
 @pytest.mark.parametrize(
     "filename",
     [
-        "package://../../../../../../../../etc/passwd",
-        "package://my_robot/../../../../../../../../etc/passwd",
         "/etc/passwd",
         "file:///etc/passwd",
         "../secret/part.stl",
@@ -102,12 +105,70 @@ def test_a_mesh_outside_the_urdf_folder_and_package_dirs_is_not_read(tmp_path, f
     assert notes == (f"mesh {filename} of link arm {OUTSIDE_NOTE}",)
 
 
-def test_the_package_holding_the_urdf_is_at_most_two_folders_up(tmp_path):
+NOT_A_PACKAGE_PATH = (
+    "is not package://<package>/<path inside it> (a package's name, a relative path without "
+    ".."
+    "), so it is not read; the link is drawn without it"
+)
+
+
+@pytest.mark.parametrize(
+    "filename",
+    [
+        "package://../../../../../../../../etc/passwd",
+        "package://my_robot/../../../../../../../../etc/passwd",
+        "package://my_robot/meshes/../part.stl",  # even one that would stay inside
+        "package:///etc/passwd",
+        "package://my_robot//etc/passwd",
+        "package://./meshes/part.stl",
+        "package://my_robot",
+        "package://my_robot/",
+    ],
+)
+def test_a_package_path_without_a_package_or_leaving_it_is_not_read(tmp_path, filename):
+    urdf = _ros_layout(tmp_path)
+    (tmp_path / "my_robot" / "part.stl").write_text(CUBE_STL)
+    names, notes = _robot_at(urdf.parent, filename)
+    assert names == ()
+    assert notes == (f"mesh {filename} of link arm {NOT_A_PACKAGE_PATH}",)
+
+
+@pytest.mark.parametrize("urdf", ["/arm.urdf", "/x/arm.urdf", "/x/y/arm.urdf"])
+def test_an_empty_package_name_is_not_the_root_folder(urdf):
+    # "package:///etc/passwd": the root's name is "", which matched the empty package name.
+    lookup = visuals.MeshLookup(Path(urdf), [])
+    assert lookup.locate("package:///etc/passwd") == (None, NOT_A_PACKAGE_PATH)
+    assert find_mesh("package:///etc/passwd", Path(urdf), [Path("/")]) is None
+
+
+def test_the_urdfs_own_package_is_its_folder_or_one_with_a_manifest_two_folders_up(tmp_path):
     (tmp_path / "home" / "secret").mkdir(parents=True)
     (tmp_path / "home" / "secret" / "part.stl").write_text(CUBE_STL)
     filename = "package://home/secret/part.stl"
+    # Without a package.xml, home is just a folder above the URDF ("package://tmp/..." in
+    # /tmp/review/u/arm.urdf read anything under /tmp): not a package, nothing is read.
+    for below in (("a",), ("a", "b")):
+        names, notes = _robot_at(tmp_path.joinpath("home", *below), filename)
+        assert names == ()
+        assert notes[0].startswith(f"mesh {filename} of link arm not found")
+    (tmp_path / "home" / "package.xml").write_text(MANIFEST)  # now a ROS package
+    assert _robot_at(tmp_path / "home" / "a", filename)[0] == ("arm_0",)
     assert _robot_at(tmp_path / "home" / "a" / "b", filename)[0] == ("arm_0",)
-    names, notes = _robot_at(tmp_path / "home" / "a" / "b" / "c", filename)
+    names, notes = _robot_at(tmp_path / "home" / "a" / "b" / "c", filename)  # three up
+    assert names == ()
+    assert notes[0].startswith(f"mesh {filename} of link arm not found")
+    (tmp_path / "home" / "package.xml").unlink()  # the URDF's own folder needs none
+    (tmp_path / "home" / "arm.urdf").write_text(_with_mesh(filename))
+    assert find_mesh(filename, tmp_path / "home" / "arm.urdf", []) == (
+        tmp_path / "home" / "secret" / "part.stl"
+    )
+
+
+def test_a_package_named_like_a_folder_above_is_only_read_in_it(tmp_path):
+    # The URDF in <tmp>/review/u/: package://<tmp's name>/... named all of <tmp>.
+    (tmp_path / "secret.stl").write_text(CUBE_STL)
+    filename = f"package://{tmp_path.name}/secret.stl"
+    names, notes = _robot_at(tmp_path / "review" / "u", filename)
     assert names == ()
     assert notes[0].startswith(f"mesh {filename} of link arm not found")
 
@@ -189,8 +250,15 @@ def test_visuals_past_the_limit_are_left_out_with_one_note(tmp_path, monkeypatch
     assert notes == ("2 visuals past the first 1 are left out; their links are drawn without them",)
 
 
-@pytest.mark.parametrize(("name", "count"), [("ur5", 7), ("talos_arm", 17)])
+@pytest.mark.parametrize(
+    ("name", "count"), [("ur5", 7), ("panda", 11), ("kinova", 17), ("talos_arm", 17)]
+)
 def test_example_robot_data_meshes_are_inside_its_package_dir(name, count):
-    geometry, notes = load_robot(RobotSpec(example_robot_data=name)).visuals()
+    robot = load_robot(RobotSpec(example_robot_data=name))
+    geometry, notes = robot.visuals()
     assert notes == ()
     assert len(geometry.geometryObjects) == count
+    # every visual of the URDF is kept, meshes and all (plain XML)
+    root = ET.fromstring(robot.urdf)
+    assert len(root.findall("link/visual")) == count
+    assert root.findall("link/visual/geometry/mesh")
