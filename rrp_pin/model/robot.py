@@ -12,6 +12,7 @@ through ``pinocchio.buildReducedModel``.
 
 from __future__ import annotations
 
+import hashlib
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -33,9 +34,20 @@ from rrp_pin.model.visuals import visual_geometry
 if TYPE_CHECKING:
     import pinocchio
 
-__all__ = ["TIP_OFFSET_FRAME", "Robot", "RobotSpec", "frame_id", "load_robot"]
+__all__ = [
+    "MAX_STEM_CHARS",
+    "TIP_OFFSET_FRAME",
+    "Robot",
+    "RobotSpec",
+    "frame_id",
+    "load_robot",
+]
 
 Array = NDArray[np.float64]
+
+MAX_STEM_CHARS = 200
+"""Longest stem of :attr:`Robot.urdf_filename` [characters, all ASCII: bytes too]; file
+systems take 255 bytes a name."""
 
 TIP_OFFSET_FRAME = "rrp_pin_tip"
 """Name of the frame added at ``tip_offset`` in the tip frame."""
@@ -120,10 +132,13 @@ class Robot(Efforts):
         """File name of the analysed URDF in an output folder: ``<robot name>.urdf``.
 
         The name is the URDF's ``<robot name="...">`` (else the spec's name), with every
-        character other than letters, digits, ``.``, ``_`` and ``-`` replaced by ``_``.
+        character other than ASCII letters, digits, ``.``, ``_`` and ``-`` replaced by
+        ``_`` and leading dots removed (``robot`` if nothing is left). A name longer than
+        :data:`MAX_STEM_CHARS` is cut and ends in ``-`` and 12 hex digits of its SHA-256,
+        so that two long names stay two files and every file system takes the name.
         """
         name = self.full_model.name or Path(self.spec.name).stem
-        return re.sub(r"[^A-Za-z0-9._-]", "_", name).lstrip(".") + ".urdf"
+        return _safe_stem(name) + ".urdf"
 
     def visual_model(self) -> pinocchio.GeometryModel:
         """The URDF's visual geometry, reduced like :attr:`model` (see :meth:`visuals`)."""
@@ -146,6 +161,15 @@ class Robot(Efforts):
             return visuals, notes
         _, (reduced,) = pin.buildReducedModel(self.full_model, [visuals], locked, self._q_full)
         return reduced, notes
+
+
+def _safe_stem(name: str) -> str:
+    """``name`` as a file name's stem: see :attr:`Robot.urdf_filename`."""
+    stem = re.sub(r"[^A-Za-z0-9._-]", "_", name, flags=re.ASCII).lstrip(".") or "robot"
+    if len(stem) <= MAX_STEM_CHARS:
+        return stem
+    digest = hashlib.sha256(name.encode("utf-8", "surrogatepass")).hexdigest()[:12]
+    return stem[: MAX_STEM_CHARS - 13] + "-" + digest
 
 
 def _read(spec: RobotSpec) -> tuple[Path, str, list[Path], robot_start.Posture | None]:

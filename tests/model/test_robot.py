@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import hashlib
+
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -274,3 +276,42 @@ def test_every_robot_of_example_robot_data_loads_or_says_why_in_one_line():
         assert model.fk(q).shape == (3,)
     assert loaded >= 55, refused
     assert all("\n" not in message for message in refused)
+
+
+@pytest.mark.parametrize(
+    ("name", "expected"),
+    [
+        ("arm", "arm.urdf"),
+        ("my arm/../x", "my_arm_.._x.urdf"),
+        ("...hidden", "hidden.urdf"),
+        ("...", "robot.urdf"),
+        ("名字", "__.urdf"),
+        ("a" * 200, "a" * 200 + ".urdf"),
+    ],
+)
+def test_the_urdf_file_name_is_a_safe_file_name(tmp_path, name, expected):
+    urdf = tmp_path / "in.urdf"
+    urdf.write_text(ONE_LINK.format(effort=10).replace('name="one"', f'name="{name}"'))
+    robot = load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip"))
+    assert robot.full_model.name == name
+    assert robot.urdf_filename == expected
+    (tmp_path / robot.urdf_filename).write_text(robot.urdf)  # a file in the folder itself
+    assert (tmp_path / expected).is_file()
+
+
+def test_an_over_long_robot_name_is_cut_with_a_hash_and_still_writes(tmp_path):
+    # 300 characters: "File name too long" (errno 36) when the output folder was written.
+    names = ["a" * 300, "a" * 299 + "b", "é" * 300]
+    stems = []
+    for k, name in enumerate(names):
+        urdf = tmp_path / f"in{k}.urdf"
+        urdf.write_text(ONE_LINK.format(effort=10).replace('name="one"', f'name="{name}"'))
+        filename = load_robot(RobotSpec(urdf=str(urdf), tip_frame="tip")).urdf_filename
+        stem, suffix = filename.removesuffix(".urdf"), filename[-5:]
+        assert suffix == ".urdf"
+        assert len(stem.encode()) == 200
+        digest = hashlib.sha256(name.encode()).hexdigest()[:12]
+        assert stem == (name if name.isascii() else "_" * 300)[:187] + "-" + digest
+        (tmp_path / filename).write_text("x")
+        stems.append(stem)
+    assert len(set(stems)) == 3  # two long names stay two files
