@@ -89,7 +89,10 @@ def test_more_driven_joints_than_the_limit_are_refused_before_pinocchio_allocate
     ):
         load_robot(RobotSpec(urdf=str(urdf)))
     one_mimic = _chain(urdf_check.MAX_DRIVEN_JOINTS + 1).replace(
-        "</joint>", '<mimic joint="j1"/></joint>', 1
+        '<child link="l2"/>', '<child link="l2"/><mimic joint="j0"/>', 1
+    )
+    assert '<joint name="j1" type="revolute"><parent link="l1"/><child link="l2"/><mimic' in (
+        one_mimic
     )
     check_urdf(one_mimic, "chain.urdf")  # a mimic joint is not driven
 
