@@ -245,6 +245,15 @@ def test_digits_and_spaces_outside_ascii_are_not_numbers(value, shown):
         check_urdf(GOOD.replace('<mass value="2"/>', f'<mass value="{value}"/>'), "arm.urdf")
 
 
+def test_urdfdom_drops_the_inertial_of_a_non_ascii_digit(capfd):
+    # Why: given "٥" straight, Pinocchio builds a massless link with an error line only.
+    import pinocchio as pin
+
+    text = GOOD.replace('<mass value="2"/>', '<mass value="\u0665"/>')
+    assert pin.buildModelFromXML(text).inertias[1].mass == 0.0
+    assert "Could not parse inertial element for Link [arm]" in capfd.readouterr().err
+
+
 def test_ascii_space_before_a_single_number_is_still_read():
     root = check_urdf(GOOD.replace('<mass value="2"/>', '<mass value=" 2"/>'), "arm.urdf")
     assert root.find("link[@name='arm']/inertial/mass").get("value") == " 2"
