@@ -20,8 +20,9 @@ from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
 from rrp_pin.outputs.envelope_map import ENVELOPE_FILES, envelope_figure, write_envelope_csv
 from rrp_pin.outputs.equations_page import EQUATIONS_MD, equations_markdown
-from rrp_pin.outputs.files import staged_output, write_reactions_csv
+from rrp_pin.outputs.files import staged_output
 from rrp_pin.outputs.plots import PLOT_FILES, write_figures
+from rrp_pin.outputs.reactions_csv import write_reactions_csv
 from rrp_pin.outputs.report import ReportFiles, report_markdown
 from rrp_pin.outputs.seed_table import SEED_ERRATA_MD, errata_text, is_seed_case
 from rrp_pin.outputs.summary import SUMMARY_JSON, summary_json

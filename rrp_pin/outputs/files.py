@@ -1,12 +1,12 @@
-"""Result files: the reactions table, and an output folder replaced as a whole, under a lock.
+"""The output folder, replaced as a whole under a lock, and what ``--out`` may name.
 
 A run writes a complete new folder beside the output folder (``.rrp-<key>.stage-<pid>``,
 a short name, so that an output folder's name may have all of 255 bytes), then swaps it in
 with one atomic exchange of the two folders (Linux ``renameat2(RENAME_EXCHANGE)``; where
 that is missing, two renames of whole folders, the old one first, recorded beforehand in
 ``.rrp-<key>.swap``), then removes the old folder's files. All of it happens under an OS
-file lock beside the output folder (``.rrp-<key>.lock``, :func:`fcntl.flock`, a file the
-run creates, never through a symbolic link): a second run into the same folder waits, and
+file lock beside the output folder (``.rrp-<key>.lock``,
+:func:`rrp_pin.outputs.folder_lock.locked`): a second run into the same folder waits, and
 says so. Under the lock, a run first finishes what a killed run left: the old folder that
 the journal records as moved aside, if its replacement never came, is put back (no other
 folder ever is), and staging and old folders are removed.
@@ -31,22 +31,15 @@ import signal
 import stat
 import sys
 import threading
-import time
 from collections.abc import Callable, Collection, Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from rrp_pin.errors import InvalidValueError
-
-try:
-    import fcntl
-except ImportError:  # Windows: no lock between runs, the rest as elsewhere
-    fcntl = None
+from rrp_pin.outputs.folder_lock import NO_BLOCK, NO_FOLLOW, locked
 
 if TYPE_CHECKING:
-    import numpy as np
-
-    from rrp_pin.result import Analysis
+    pass
 
 __all__ = [
     "LOCK_WAIT_S",
@@ -56,7 +49,6 @@ __all__ = [
     "check_output_folder",
     "check_output_path",
     "staged_output",
-    "write_reactions_csv",
 ]
 
 MANIFEST = "summary.json"
@@ -65,52 +57,8 @@ MANIFEST = "summary.json"
 LOCK_WAIT_S = 300.0
 """How long a run waits for another run writing into the same output folder [s]."""
 
-_CHUNK_ROWS = 8192  # rows turned into text at a time: bounded memory for long runs
-_FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")  # OWASP's list for CSV injection
 _AT_FDCWD = -100
 _RENAME_EXCHANGE = 2
-
-
-def _texts(values: np.ndarray) -> list[str]:
-    """One column's cells: floats in full precision (``repr``), integers and names as such."""
-    if values.dtype.kind in "iu":
-        return [str(v) for v in values.tolist()]
-    if values.dtype.kind in "US":
-        return [_quoted(str(v)) for v in values.tolist()]
-    return [repr(v) for v in values.astype(float).tolist()]
-
-
-def _quoted(text: str) -> str:
-    """A text cell as the ``csv`` module writes it, defused for spreadsheets.
-
-    A cell that a spreadsheet would take for a formula (it starts with ``=``, ``+``,
-    ``-``, ``@``, a tab or a carriage return) gets a leading ``'``, as OWASP advises
-    against CSV injection; numbers are not text cells and never get one. Then the cell is
-    quoted only when it has to be.
-    """
-    if text.startswith(_FORMULA_STARTS):
-        text = "'" + text
-    if any(c in text for c in ',"\r\n'):
-        return '"' + text.replace('"', '""') + '"'
-    return text
-
-
-def write_reactions_csv(analysis: Analysis, path: Path) -> None:
-    """Write ``reactions.csv``: a header row, then one row a sample, floats in full precision.
-
-    The columns are :meth:`rrp_pin.Analysis.columns`; integers (the ``segment`` column)
-    are written as integers. The text is what :mod:`csv` would write, column by column
-    (a million rows in seconds), except that a text cell (a header, a joint's name) that a
-    spreadsheet would run as a formula starts with ``'`` (OWASP's advice on CSV injection).
-    """
-    import numpy as np
-
-    columns = [(header, np.asarray(values)) for header, values in analysis.columns()]
-    with path.open("w", newline="", encoding="utf-8") as stream:
-        stream.write(",".join(_quoted(header) for header, _ in columns) + "\n")
-        for start in range(0, len(analysis.t_s), _CHUNK_ROWS):
-            cells = [_texts(values[start : start + _CHUNK_ROWS]) for _, values in columns]
-            stream.write("".join(",".join(row) + "\n" for row in zip(*cells, strict=True)))
 
 
 class InterruptedAfterWriting(KeyboardInterrupt):
@@ -298,132 +246,6 @@ def _after(step: str) -> None:
     """Called after each step of the swap (the tests kill the process here)."""
 
 
-_NOFOLLOW = getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0)
-_NONBLOCK = getattr(os, "O_NONBLOCK", 0)  # a FIFO planted at a path must not hang the open
-_PID_BYTES = 32  # a lock file holds a process id and a newline, nothing more
-
-
-def _lock_holder(fd: int) -> str:
-    with contextlib.suppress(OSError):
-        text = os.pread(fd, _PID_BYTES, 0).decode("ascii", "replace").strip()
-        if text.isdigit():
-            return f" (process {text})"
-    return ""
-
-
-def _bad_lock(out_dir: Path, lock: Path, reason: str) -> InvalidValueError:
-    return _bad_out(out_dir, "a folder whose lock file rrp-pin can use", f"{lock} {reason}")
-
-
-def _open_lock(lock: Path, out_dir: Path) -> tuple[int, bool] | None:
-    """Open the lock file: ``(descriptor, created)``, or ``None`` if it just went away.
-
-    A new one is created (never through a symbolic link). An existing one is opened
-    read-only, which locks as well, and only if it is a plain file of this user with one
-    name and nothing in it but a process id: a lock file a killed run left. It is never
-    written to.
-
-    Raises
-    ------
-    InvalidValueError
-        If the lock path is anything else (a link, a folder, someone else's file, a file
-        with content), or cannot be created.
-    """
-    try:
-        return os.open(lock, os.O_RDWR | os.O_CREAT | os.O_EXCL | _NOFOLLOW, 0o666), True
-    except FileExistsError:
-        pass
-    except OSError as error:  # e.g. a read-only file system, which root cannot write either
-        raise _bad_out(out_dir, _WRITABLE, f"{lock.parent}: {error.strerror}") from None
-    try:
-        fd = os.open(lock, os.O_RDONLY | _NOFOLLOW | _NONBLOCK)
-    except FileNotFoundError:
-        return None
-    except OSError as error:
-        if error.errno == errno.ELOOP or os.path.islink(lock):
-            raise _bad_lock(out_dir, lock, "is a symbolic link; remove it") from None
-        raise _bad_lock(out_dir, lock, f"cannot be opened ({error.strerror})") from None
-    try:
-        info = os.fstat(fd)
-        if not stat.S_ISREG(info.st_mode):
-            raise _bad_lock(out_dir, lock, "is not a plain file; remove it")
-        if hasattr(os, "geteuid") and info.st_uid != os.geteuid():
-            reason = f"belongs to another user (uid {info.st_uid}); choose another --out"
-            raise _bad_lock(out_dir, lock, reason)
-        if info.st_nlink != 1:
-            raise _bad_lock(out_dir, lock, "has other names (hard links); remove it")
-        text = os.pread(fd, _PID_BYTES + 1, 0)
-        if len(text) > _PID_BYTES or not (text.strip() == b"" or text.strip().isdigit()):
-            raise _bad_lock(out_dir, lock, "holds more than a process id; remove it")
-    except BaseException:
-        os.close(fd)
-        raise
-    return fd, False
-
-
-def _is_same_file(fd: int, path: Path) -> bool:
-    """Whether ``path`` still names the file open at ``fd`` (a finished run unlinks it)."""
-    try:
-        named = os.lstat(path)
-    except FileNotFoundError:
-        return False
-    held = os.fstat(fd)
-    return (named.st_dev, named.st_ino) == (held.st_dev, held.st_ino)
-
-
-@contextlib.contextmanager
-def _locked(lock: Path, out_dir: Path, wait_s: float, say: Callable[[str], None]) -> Iterator[None]:
-    """Hold the output folder's lock; wait up to ``wait_s`` for another run to let it go.
-
-    The lock is always held on a file this run created, and only that file gets this
-    run's process id: a lock file a killed run left is locked, then removed, and a new
-    one made (a run waiting on the old one sees it gone and comes to the new one).
-    """
-    deadline = time.monotonic() + wait_s
-    told = False
-    while True:
-        opened = _open_lock(lock, out_dir)
-        if opened is None:
-            continue
-        fd, created = opened
-        try:
-            while True:
-                try:
-                    if fcntl is not None:
-                        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-                    break
-                except BlockingIOError:
-                    holder = _lock_holder(fd)
-                    if time.monotonic() >= deadline:
-                        raise _bad_out(
-                            out_dir,
-                            "a folder no other run is writing into",
-                            f"another rrp-pin run{holder} has been writing into it for over "
-                            f"{wait_s:g} s; let it finish or choose another --out",
-                        ) from None
-                    if not told:
-                        say(f"note: waiting for another rrp-pin run{holder} writing into {out_dir}")
-                        told = True
-                    time.sleep(0.05)
-            if _is_same_file(fd, lock):
-                if created:
-                    break
-                os.unlink(lock)  # a killed run's: gone while locked, as at the end of a run
-        except BaseException:
-            os.close(fd)
-            raise
-        os.close(fd)  # the lock file was removed by the run that held it: lock the new one
-    try:
-        with contextlib.suppress(OSError):
-            os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)  # a file this run created
-        yield
-    finally:
-        with contextlib.suppress(OSError):
-            if _is_same_file(fd, lock):
-                os.unlink(lock)  # while still holding it: a waiting run then locks a new file
-        os.close(fd)
-
-
 def _not_ours(out_dir: Path, reason: str) -> InvalidValueError:
     return _bad_out(
         out_dir,
@@ -439,7 +261,7 @@ MANIFEST_MAX_BYTES = 1 << 20
 def _read_small(path: Path, limit: int) -> bytes | None:
     """The bytes of the plain file ``path`` (no link followed), if it has at most ``limit``."""
     try:
-        fd = os.open(path, os.O_RDONLY | _NOFOLLOW | _NONBLOCK)
+        fd = os.open(path, os.O_RDONLY | NO_FOLLOW | NO_BLOCK)
     except OSError:
         return None
     try:
@@ -630,7 +452,7 @@ def _in_flight(parent: Path, target: Path) -> Path | None:
 
 def _record(journal: Path, old: Path, staging: Path) -> None:
     """Write the journal of a swap by two renames (before the first), on disk."""
-    fd = os.open(journal, os.O_WRONLY | os.O_CREAT | os.O_EXCL | _NOFOLLOW, 0o666)
+    fd = os.open(journal, os.O_WRONLY | os.O_CREAT | os.O_EXCL | NO_FOLLOW, 0o666)
     try:
         os.write(fd, f"{old.name}\n{staging.name}\n".encode())
         os.fsync(fd)
@@ -766,7 +588,7 @@ def staged_output(
     except OSError as error:
         raise _bad_out(out_dir, _WRITABLE, error.strerror or str(error)) from None
     key = _key(target.name)
-    with _locked(parent / f"{key}.lock", out_dir, wait_s, say):
+    with locked(parent / f"{key}.lock", out_dir, wait_s, say):
         _after("locked")
         _recover(parent, target, out_dir, known, say)
         _after("recovered")

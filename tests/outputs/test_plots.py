@@ -11,8 +11,8 @@ from independent import task_reference
 from PIL import Image
 
 import rrp_pin
-from rrp_pin.outputs.files import write_reactions_csv
 from rrp_pin.outputs.plots import PLOT_FILES, make_figures, save_figures
+from rrp_pin.outputs.reactions_csv import write_reactions_csv
 from rrp_pin.outputs.seed_table import load_appendix
 
 UNITS = {
