@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from rrp_pin.errors import ResultCheckError, RRPError
-from rrp_pin.outputs.files import InterruptedAfterWriting, check_output_path
+from rrp_pin.outputs.files import InterruptedAfterWriting, check_output_folder, check_output_path
 from rrp_pin.stopwatch import Stopwatch
 
 if TYPE_CHECKING:
@@ -103,7 +103,7 @@ def _run(args: argparse.Namespace, clock: Stopwatch) -> int:
 
         print("\n".join(catalog_lines()))
         return 0
-    check_output_path(args.out)  # what it holds is checked once the results are ready
+    check_output_path(args.out)  # what it holds is checked once the model is built
     from rrp_pin.case import seed_case
     from rrp_pin.config import load_config
     from rrp_pin.design.envelope import not_for_robots
@@ -126,10 +126,11 @@ def _analyse_and_write(args: argparse.Namespace, case: Case, clock: Stopwatch) -
         from rrp_pin.describe import summary
         from rrp_pin.model.arm import build_arm
         from rrp_pin.model.robot import load_robot
-        from rrp_pin.outputs.artifacts import write_artifacts
+        from rrp_pin.outputs.artifacts import known_files, write_artifacts
     with clock.stage("model"):
         is_rrp = isinstance(case.arm, ArmParams)
         arm = build_arm(**vars(case.arm)) if is_rrp else load_robot(case.arm)  # type: ignore[arg-type]
+    check_output_folder(out, known=known_files(arm))  # someone's files: stop before the long part
     with clock.stage("analysis"):
         analysis = analyze(case, arm)
         analysis.check()

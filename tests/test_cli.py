@@ -353,9 +353,10 @@ BAD_INPUTS = {
 @pytest.mark.parametrize(("config", "message"), BAD_INPUTS.values(), ids=BAD_INPUTS.keys())
 def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, config, message):
     """Through the entry point; the first case also through the script in a new process."""
-    out = tmp_path / "out"
+    out = tmp_path / "out"  # an earlier run's folder, which a good config would replace
     out.mkdir()
     (out / "reactions.csv").write_text("an earlier good result\n")
+    (out / "summary.json").write_text('{"files": ["reactions.csv", "summary.json"]}')
     path = tmp_path / "case.toml"
     if config is FOLDER:
         path.mkdir()
@@ -740,3 +741,20 @@ def test_list_robots_prints_every_name_with_joints_and_a_tip(tmp_path):
     assert rows["panda"][1] == "8+1m"
     assert rows["ur3"][-1] == "ur_description/urdf/ur3_robot.urdf"
     assert not (tmp_path / "out").exists()
+
+
+def test_a_folder_of_someone_elses_files_is_refused_before_the_analysis(tmp_path):
+    """Checked once the model is built: the analysis (one that would fail) never starts.
+
+    The folder stays as it was.
+    """
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "notes.txt").write_text("the user's own file\n")
+    (tmp_path / "case.toml").write_text("[path]\nend = [0.3, 0, 0.125]\n")
+    before = folder_digest(tmp_path)
+    result = run("--config", "case.toml", "--no-still", cwd=tmp_path)
+    assert result.returncode == 2
+    assert result.stderr.startswith("error: --out = 'out': expected a new or empty folder")
+    assert "notes.txt" in result.stderr
+    assert folder_digest(tmp_path) == before

@@ -30,7 +30,7 @@ from rrp_pin.result import Analysis
 from rrp_pin.stopwatch import Stopwatch
 from rrp_pin.symbolic.text import EquationsText
 
-__all__ = ["SCENE_PNG", "Written", "write_artifacts"]
+__all__ = ["SCENE_PNG", "Written", "known_files", "write_artifacts"]
 
 SCENE_PNG = "scene.png"
 """File name of the still of the 3D scene."""
@@ -73,15 +73,19 @@ def _without_still(files: ReportFiles, notes: list[str], error: RenderError) -> 
 def _equations(analysis: Analysis, arm: Arm | Robot) -> EquationsText:
     """The arm's equations (with the tip moment's part when the case has a moment).
 
-    The RRP arm's come from the cache of :mod:`rrp_pin.symbolic.cache`; a robot's are
-    derived and checked.
+    The RRP arm's are shipped with the package (``rrp_pin/data/rrp_equations.json``,
+    :mod:`rrp_pin.symbolic.shipped`); a robot's are derived and checked.
     """
-    from rrp_pin.symbolic.cache import derived_text, rrp_equations_text
+    from rrp_pin.symbolic.shipped import equations_text
 
     with_moment = any(c != 0.0 for c in analysis.case.moment_world)
-    if isinstance(arm, Arm):
-        return rrp_equations_text(arm, moment=with_moment)
-    return derived_text(arm, moment=with_moment)
+    return equations_text(arm, moment=with_moment)
+
+
+def known_files(arm: Arm | Robot) -> set[str]:
+    """Every name a run with ``arm`` may find in an earlier run's folder, listed or not."""
+    names = ["reactions.csv", arm.urdf_filename, *PLOT_FILES.values(), "scene.html"]
+    return {*names, *_OTHER_FILES}
 
 
 def write_artifacts(
@@ -140,7 +144,7 @@ def write_artifacts(
         raise not_for_robots(arm.spec.name)
     with clock.stage("analysis"):
         analysis.sizing.check()
-    known = {*names, *_OTHER_FILES}  # in an earlier run's folder, whether listed or not
+    known = known_files(arm)
     with staged_output(out_dir, known=known) as staging, contextlib.ExitStack() as jobs:
         with clock.stage("snapshot"):
             files = ReportFiles(
