@@ -139,10 +139,11 @@ class StillJob:
     Made by :func:`start_still`. Use it as a context manager (or call :meth:`close`) so
     that Chromium is stopped and its work folder removed even if the caller fails.
 
-    Chromium runs under a small ``sh`` (:func:`~rrp_pin.outputs.chromium.keeper_command`)
-    that reports Chromium's exit status on its stdout, then waits for this process to
-    let go (close the pipe it reads) before it removes the work folder; if this process
-    dies, the pipe closes, the ``sh`` stops Chromium and removes the folder.
+    Chromium runs under a small ``sh`` (:func:`~rrp_pin.outputs.chromium.keeper_command`),
+    started before the page is written into the work folder, that starts Chromium once
+    told to, reports its exit status on its stdout, then waits for this process to let go
+    (close the pipe it reads) before it removes the work folder; if this process dies,
+    the pipe closes, and the ``sh`` stops Chromium and removes the folder.
 
     Parameters
     ----------
@@ -182,12 +183,6 @@ class StillJob:
     def _start(self, page: str, size_px: tuple[int, int]) -> None:
         html, self._picture = self.work / "still.html", self.work / "still.png"
         self._errors = self.work / "stderr.txt"
-        try:
-            (self.work / "tmp").mkdir()
-            html.write_text(page, encoding="utf-8")
-            errors = self._errors.open("wb")
-        except OSError as error:
-            raise RenderError(f"cannot write the page for the still: {error}") from None
         width, height = size_px
         command = [
             str(self.chromium),
@@ -198,20 +193,29 @@ class StillJob:
             html.as_uri(),
         ]
         hold_read, self._hold = os.pipe()
-        try:
-            self._process = subprocess.Popen(
-                keeper_command(self.work, command),
-                stdin=hold_read,
-                stdout=subprocess.PIPE,
-                stderr=errors,
-                env={**os.environ, "TMPDIR": str(self.work / "tmp")},
-                start_new_session=True,  # Ctrl-C is this process's to handle (see close)
-            )
+        try:  # the sh owns the folder from here on, even if this process is killed
+            with self._errors.open("wb") as errors:
+                self._process = subprocess.Popen(
+                    keeper_command(self.work, command),
+                    stdin=hold_read,
+                    stdout=subprocess.PIPE,
+                    stderr=errors,
+                    env={**os.environ, "TMPDIR": str(self.work / "tmp")},
+                    start_new_session=True,  # Ctrl-C is this process's to handle (see close)
+                )
         except OSError as error:
             raise RenderError(f"{self.chromium} did not run: {error}") from None
         finally:
             os.close(hold_read)
-            errors.close()
+        try:
+            (self.work / "tmp").mkdir()
+            html.write_text(page, encoding="utf-8")
+        except OSError as error:
+            raise RenderError(f"cannot write the page for the still: {error}") from None
+        try:
+            os.write(self._hold, b"go\n")  # Chromium starts
+        except OSError as error:
+            raise RenderError(f"{self.chromium} did not run: {error}") from None
 
     def wait(self, timeout_s: float = 120.0) -> None:
         """Wait for the picture and write it to its place.

@@ -90,7 +90,9 @@ FOLDER_PREFIX = "rrp-pin-"
 """Start of the name of every work folder this package makes in the temp folder."""
 
 _FOLDER = re.compile(rf"{FOLDER_PREFIX}([1-9][0-9]{{0,9}})-[A-Za-z0-9_]+")
-# stdin: a pipe this process holds open while it needs the folder. Chromium runs in the
+# stdin: a pipe this process holds open while it needs the folder; the sh owns the folder
+# from its start, and starts Chromium once this process has written a line (the page is
+# ready), or removes the folder if the pipe closes first. Chromium runs in the
 # background in a process group of its own (``setsid``: Debian's chromium is a shell
 # script that starts the browser as its child, and the browser starts helpers); a watcher
 # kills that group if the pipe closes first (this process died, or cancelled the still).
@@ -99,6 +101,7 @@ _FOLDER = re.compile(rf"{FOLDER_PREFIX}([1-9][0-9]{{0,9}})-[A-Za-z0-9_]+")
 # of Chromium was still writing into it) and exits with Chromium's status.
 _KEEPER = """work=$1
 shift
+read -r go || { rm -rf -- "$work"; exit 1; }
 if command -v setsid >/dev/null 2>&1; then set -- setsid "$@"; fi
 "$@" </dev/null >/dev/null &
 chromium=$!
@@ -120,9 +123,9 @@ exit "$status"
 def keeper_command(work: Path, command: Sequence[str]) -> list[str]:
     """The command that runs ``command`` (Chromium) in ``work``, which it then removes.
 
-    Its stdin must be a pipe the caller holds open while it needs ``work``; its stdout
-    gets Chromium's exit status, one line, once Chromium has ended; its exit status is
-    Chromium's (see above).
+    Its stdin must be a pipe the caller holds open while it needs ``work``, and on which
+    it writes a line once Chromium may start; its stdout gets Chromium's exit status, one
+    line, once Chromium has ended; its exit status is Chromium's (see above).
     """
     return ["/bin/sh", "-c", _KEEPER, "rrp-pin-chromium", str(work), *command]
 
