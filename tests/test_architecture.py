@@ -210,8 +210,10 @@ def test_the_stage_rule_catches_an_upward_import():
 
 @pytest.mark.parametrize("module", sorted(_modules()))
 def test_modules_hold_one_idea_and_say_what_they_export(module):
-    """A module may run to about 600 lines when it is one idea (the issue's words: an idea
-    is not split to fit a line count); past 700 lines it holds two."""
+    """A module may run to about 600 lines when it is one idea; past 700 it holds two.
+
+    An idea is not split to fit a line count (issue 24).
+    """
     path = _modules()[module]
     text = path.read_text(encoding="utf-8")
     assert len(text.splitlines()) <= 700, f"{module} has more than 700 lines"
