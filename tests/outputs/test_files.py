@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 import rrp_pin
+from rrp_pin.errors import abbreviate
 from rrp_pin.outputs import files
 from rrp_pin.outputs.files import (
     check_output_folder,
@@ -441,8 +442,8 @@ def test_the_current_folder_and_its_parents_are_refused(tmp_path, monkeypatch, g
         check_output_path(given)
     assert type(raised.value) is rrp_pin.InvalidValueError
     assert str(raised.value) == (
-        f"--out = {given!r}: expected a folder below the current one (choose a folder below "
-        "the current one, e.g. --out out)"
+        f"--out = {abbreviate(given)}: expected a folder below the current one (choose a "
+        "folder below the current one, e.g. --out out)"
     )
     assert check_output_path("out") == work / "out"
     assert check_output_path("../sibling") == work.parent / "sibling"

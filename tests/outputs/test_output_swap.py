@@ -24,6 +24,7 @@ import pytest
 
 import rrp_pin
 from rrp_pin import cli
+from rrp_pin.errors import abbreviate
 from rrp_pin.outputs import files
 
 OLD = ("envelope.png", "reactions.csv", "report.md", "scene.png")
@@ -610,8 +611,8 @@ def test_the_command_refuses_to_replace_the_folder_the_shell_is_in(tmp_path, out
     status, stderr = _command(["--no-still", "--out", out], work)
     assert (status, stderr) == (
         2,
-        f"error: --out = {out!r}: expected a folder below the current one (choose a folder "
-        "below the current one, e.g. --out out)\n",
+        f"error: --out = {abbreviate(out)}: expected a folder below the current one (choose a "
+        "folder below the current one, e.g. --out out)\n",
     )
     assert state(work) == "old"
     assert sorted(p.name for p in work.parent.iterdir()) == ["work"]
