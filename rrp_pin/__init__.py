@@ -1,22 +1,28 @@
 """rrp-pin: quasi-static force analysis of serial arms on Pinocchio.
 
-The workflow: :func:`analyze` takes a :class:`Case` (the seed's by default, or a config
-file's, :func:`load_config`) and returns an :class:`Analysis` of holding efforts sample by
+The workflow: [`analyze`][rrp_pin.analyze] takes a [`Case`][rrp_pin.Case] (the seed's by default, or
+a config
+file's, [`load_config`][rrp_pin.load_config]) and returns an [`Analysis`][rrp_pin.Analysis] of
+holding efforts sample by
 sample along the path, with the actuator sizing; ``Analysis.to_dataframe()`` gives its
-table. Then :func:`make_figures` plots it, :func:`make_scene` draws it in 3D (meshcat),
-:func:`report_markdown` writes it up, and :func:`write_artifacts` writes every output
-file. :func:`build_arm` makes the RRP arm from its xacro model; other robots come in
-through a :class:`RobotSpec` as the case's arm (:func:`load_robot`); :func:`envelope` maps
-the RRP arm's efforts over its whole workspace; :func:`equations` derives an arm's holding
+table. Then [`make_figures`][rrp_pin.make_figures] plots it, [`make_scene`][rrp_pin.make_scene]
+draws it in 3D (meshcat),
+[`report_markdown`][rrp_pin.report_markdown] writes it up, and
+[`write_artifacts`][rrp_pin.write_artifacts] writes every output
+file. [`build_arm`][rrp_pin.build_arm] makes the RRP arm from its xacro model; other robots come in
+through a [`RobotSpec`][rrp_pin.RobotSpec] as the case's arm ([`load_robot`][rrp_pin.load_robot]);
+[`envelope`][rrp_pin.envelope] maps
+the RRP arm's efforts over its whole workspace; [`equations`][rrp_pin.symbolic.equations.equations]
+derives an arm's holding
 efforts symbolically (SymPy) from its URDF.
 
 The package runs in stages, and imports run one way, from the later stage to the earlier:
-:mod:`rrp_pin.model` (robots and their statics) <- :mod:`rrp_pin.symbolic` (their
-equations) <- :mod:`rrp_pin.motion` (path, profile,
-joints along it) <- :mod:`rrp_pin.design` (sizing, envelope) <- the case, its config and
-the analysis (:mod:`~rrp_pin.case`, :mod:`~rrp_pin.config`, :mod:`~rrp_pin.analysis`,
-:mod:`~rrp_pin.result`, :mod:`~rrp_pin.describe`) <- :mod:`rrp_pin.outputs` <- the
-command line (:mod:`~rrp_pin.cli`). :mod:`~rrp_pin.errors` serves them all. Importing
+`rrp_pin.model` (robots and their statics) <- `rrp_pin.symbolic` (their
+equations) <- `rrp_pin.motion` (path, profile,
+joints along it) <- `rrp_pin.design` (sizing, envelope) <- the case, its config and
+the analysis (`case`, `config`, `analysis`,
+`result`, `describe`) <- `rrp_pin.outputs` <- the
+command line (`cli`). [`errors`][rrp_pin.errors] serves them all. Importing
 the package imports its modules and NumPy; Pinocchio, xacro, matplotlib, meshcat, SymPy,
 SciPy and pandas are imported by the functions that need them.
 """

@@ -1,7 +1,7 @@
 """Private helpers that write Markdown: tables, numbers without rounding noise, safe text.
 
 A name from a user's URDF (a robot, joint, link or frame name) may hold any characters:
-:func:`name` makes it literal text, and :func:`inert` makes a whole page free of HTML
+`name` makes it literal text, and `inert` makes a whole page free of HTML
 (the pages write none of their own), so neither can become markup in a viewer.
 """
 

@@ -254,5 +254,5 @@ def as_batch(name: str, value: ArrayLike, size: int = 3) -> tuple[NDArray[np.flo
 
 
 def restore_shape(batch: NDArray[np.float64], single: bool) -> NDArray[np.float64]:
-    """Undo :func:`as_batch`: drop the batch axis again when the input was one vector."""
+    """Undo `as_batch`: drop the batch axis again when the input was one vector."""
     return batch[0] if single else batch

@@ -1,9 +1,10 @@
 """Holding efforts sample by sample along the task: the main workflow.
 
-:func:`analyze` samples the task (one straight move, or several through via points, each
+[`analyze`][rrp_pin.analyze] samples the task (one straight move, or several through via points,
+each
 with its own time-optimal profile), places the tip on it, solves the joints in closed form
 (the RRP arm) or by damped least squares (a robot) and asks Pinocchio for the gravity and
-tip-force parts of the holding efforts (see :mod:`rrp_pin.model.arm` for the convention).
+tip-force parts of the holding efforts (see `rrp_pin.model.arm` for the convention).
 """
 
 from __future__ import annotations
@@ -45,17 +46,17 @@ def analyze(
 
     ``rrp_pin.analyze()`` is the seed case, ``rrp_pin.analyze("my_case.toml")`` a config
     file, ``rrp_pin.analyze(arm=heavy)`` the seed's load and path on an RRP arm of your
-    own. A robot takes no seed load or path: give it a :class:`Case` with ``end_m`` or
+    own. A robot takes no seed load or path: give it a [`Case`][rrp_pin.Case] with ``end_m`` or
     ``move_m`` (its force defaults to zero), or a config with ``[path] end`` or ``move``.
 
     Parameters
     ----------
     case
-        The load case, or the path of a TOML config (:func:`rrp_pin.load_config`); when
+        The load case, or the path of a TOML config ([`rrp_pin.load_config`][]); when
         omitted, the seed case on ``arm`` (the seed's arm when that is omitted too; a
-        robot ``arm`` then fails, as it has no end). With a :class:`RobotSpec` as its
+        robot ``arm`` then fails, as it has no end). With a [`RobotSpec`][rrp_pin.RobotSpec] as its
         arm, the joints come from damped least squares along the path
-        (:func:`rrp_pin.motion.tracking.track_points`); for the RRP arm, from the closed
+        (`rrp_pin.motion.tracking.track_points`); for the RRP arm, from the closed
         form.
     arm
         The arm (or robot) built for ``case.arm``; built here when omitted.
@@ -78,7 +79,7 @@ def analyze(
         A robot: if the tip cannot be put on a sample's point.
     InvalidValueError
         If ``case``, ``arm`` or ``near_axis_fraction`` is of the wrong type, the arm does
-        not match the case, or a value of the case is bad (see :class:`Case`).
+        not match the case, or a value of the case is bad (see [`Case`][rrp_pin.Case]).
     ConfigError
         If ``case`` names a config file that cannot be read or used.
     """

@@ -36,7 +36,7 @@ def _vector(name: str, value: object) -> Vector:
 
 
 def _points(name: str, value: object) -> tuple[Vector, ...]:
-    """``via_m`` as a tuple of points, at most :data:`MAX_VIA_POINTS` of them."""
+    """``via_m`` as a tuple of points, at most `MAX_VIA_POINTS` of them."""
     if isinstance(value, str | bytes) or not hasattr(value, "__len__"):
         raise InvalidValueError(name, value, "a sequence of points (x, y, z) [m]")
     if len(value) > MAX_VIA_POINTS:  # type: ignore[arg-type]
@@ -53,11 +53,11 @@ def _points(name: str, value: object) -> tuple[Vector, ...]:
 class Case:
     """Everything one analysis needs; with the RRP arm, every field defaults to the seed case.
 
-    A robot (:class:`RobotSpec` as ``arm``) takes no value of the seed case's load and
+    A robot ([`RobotSpec`][rrp_pin.RobotSpec] as ``arm``) takes no value of the seed case's load and
     path: its force defaults to zero (gravity alone), and it needs ``end_m`` or
     ``move_m`` (not both). Every number is checked when the case is made, and refused
-    with an :class:`~rrp_pin.errors.InvalidValueError` that names it: NaN and infinity,
-    and numbers beyond the bounds of :mod:`rrp_pin._validate`, none of which normal use
+    with an [`InvalidValueError`][rrp_pin.InvalidValueError] that names it: NaN and infinity,
+    and numbers beyond the bounds of `rrp_pin._validate`, none of which normal use
     comes near:
 
     - lengths and coordinates up to 10 m in size (larger ones read as millimetres);
@@ -66,7 +66,7 @@ class Case:
     - ``v_max`` in [1e-6, 100] m/s, ``a_max`` in [1e-6, 1e4] m/s^2, ``rate`` at least
       1e-6 Hz, ``dwell`` up to 1e6 s, effort limits in [1e-6, 1e9] N·m or N, start joint
       values up to 1e3 rad or m;
-    - at most :data:`~rrp_pin.motion.task.MAX_VIA_POINTS` (1000) via points and 10^6
+    - at most `MAX_VIA_POINTS` (1000) via points and 10^6
       grid samples (``rate`` times the task's duration; the switch times come on top).
 
     NumPy numbers are taken wherever Python numbers are.
@@ -74,11 +74,11 @@ class Case:
     Attributes
     ----------
     arm
-        Dimensions and masses of the RRP arm (:class:`ArmParams`), or another robot
-        (:class:`RobotSpec`).
+        Dimensions and masses of the RRP arm ([`ArmParams`][rrp_pin.ArmParams]), or another robot
+        ([`RobotSpec`][rrp_pin.RobotSpec]).
     force_world
         Force [N] applied to the arm at the tip, world axes; ``None`` is the seed's
-        :data:`SEED_FORCE_N` for the RRP arm and zero for a robot.
+        `SEED_FORCE_N` for the RRP arm and zero for a robot.
     gravity_world
         Gravity acceleration [m/s^2], world axes.
     moment_world
@@ -89,10 +89,10 @@ class Case:
         start configuration).
     end_m
         Path end [m]; ``None`` is the start moved by ``move_m``, or for the RRP arm
-        without ``move_m`` by the seed's move :data:`SEED_MOVE_M`.
+        without ``move_m`` by the seed's move `SEED_MOVE_M`.
     via_m
         Points [m] the tip runs through, stopping at each, between start and end; the
-        path is then a task of several straight moves (:class:`~rrp_pin.motion.task.Task`).
+        path is then a task of several straight moves ([`Task`][rrp_pin.Task]).
     v_max_mps, a_max_mps2
         Speed [m/s] and acceleration [m/s^2] limits of the tip along each move.
     rate_hz
@@ -109,7 +109,7 @@ class Case:
     ------
     InvalidValueError
         For a value of the wrong type, or out of its bounds, named as in a config
-        (``force``, ``v_max``, ``via[2]``, ...; :func:`rrp_pin.load_config` adds the table).
+        (``force``, ``v_max``, ``via[2]``, ...; [`rrp_pin.load_config`][] adds the table).
     """
 
     arm: ArmParams | RobotSpec = field(default_factory=ArmParams)

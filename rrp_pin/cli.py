@@ -3,7 +3,7 @@
 Exit status 0 on success, 2 on bad input (one line on stderr, nothing written; an output
 folder that cannot be written, or holds files no run wrote, is bad input too), 1 on an
 unexpected internal error or Ctrl-C (one line; ``--debug`` shows the traceback). The output
-folder is replaced as a whole, under a lock (:func:`rrp_pin.outputs.files.staged_output`).
+folder is replaced as a whole, under a lock (`rrp_pin.outputs.files.staged_output`).
 """
 
 from __future__ import annotations

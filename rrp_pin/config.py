@@ -1,10 +1,10 @@
-"""Read a TOML config into a :class:`~rrp_pin.case.Case` (CONTRACT's schema).
+"""Read a TOML config into a [`Case`][rrp_pin.Case] (CONTRACT's schema).
 
 With the RRP arm every key is optional and takes the seed case's value when missing; a
 config with ``[robot]`` takes none of the seed's load and path (its force defaults to
 zero, and it needs ``[path] end`` or ``[path] move``). An unknown table or key, a wrong
 type, a vector of the wrong length or an out-of-range value is an error that names the
-key as ``[table] key``. Only a regular file of at most :data:`MAX_CONFIG_BYTES` is read.
+key as ``[table] key``. Only a regular file of at most `MAX_CONFIG_BYTES` is read.
 """
 
 from __future__ import annotations
@@ -49,7 +49,7 @@ _is_number = is_real_number
 
 
 def _short(name: str) -> str:
-    """A table name for a message, cut as :func:`~rrp_pin.errors.abbreviate` cuts values."""
+    """A table name for a message, cut as `abbreviate` cuts values."""
     return abbreviate(name)[1:-1] if len(repr(name)) <= MAX_VALUE_CHARS else abbreviate(name)[1:]
 
 
@@ -128,7 +128,7 @@ def parse_config(data: dict[str, object], source: str = "config") -> Case:
     Parameters
     ----------
     data
-        The document, as :func:`tomllib.loads` returns it.
+        The document, as `tomllib.loads` returns it.
     source
         Where it came from, for messages.
 
@@ -235,7 +235,7 @@ def _too_big(source: str, size: str) -> ConfigError:
 
 
 def _read_text(source: str, path: str | os.PathLike[str]) -> str:
-    """The text of a regular file of at most :data:`MAX_CONFIG_BYTES`, with universal newlines.
+    """The text of a regular file of at most `MAX_CONFIG_BYTES`, with universal newlines.
 
     It is stat-ed before it is opened (a FIFO or a device is never opened) and opened
     without blocking (should a FIFO take its place in between, the open returns and the
@@ -274,7 +274,7 @@ def _read_text(source: str, path: str | os.PathLike[str]) -> str:
 def load_config(path: str | os.PathLike[str]) -> Case:
     """Read a TOML config file into a case.
 
-    Only a regular file of at most :data:`MAX_CONFIG_BYTES` (1 MiB) is read: a folder,
+    Only a regular file of at most `MAX_CONFIG_BYTES` (1 MiB) is read: a folder,
     FIFO or device (``/dev/zero``) is refused before it is opened.
 
     Raises
@@ -310,7 +310,7 @@ def load_config(path: str | os.PathLike[str]) -> Case:
 
 
 def case_as_config(case: Case, task: Task | None = None) -> dict[str, dict[str, object]]:
-    """The config (CONTRACT's schema, SI units) that :func:`parse_config` turns into ``case``.
+    """The config (CONTRACT's schema, SI units) that `parse_config` turns into ``case``.
 
     Keys whose value is a default behaviour (``None``: no start point, the URDF's effort
     limits; no via points) are left out, as in a config that does not give them; a URDF

@@ -46,7 +46,7 @@ ROUNDING_SI = 1e-9
 ROUNDING_REL = 1e-9
 """A number within this fraction of the largest magnitude of its kind (the same quantity
 over every joint and sample of the analysis: the efforts, the speeds, the powers, the
-works) is zero but for rounding too, and shown as 0 (:func:`round_off`)."""
+works) is zero but for rounding too, and shown as 0 (`round_off`)."""
 
 NO_TIME = "—"
 """Shown for the time of a peak of a series that is zero everywhere."""
@@ -65,7 +65,7 @@ def rounding_tolerance(scale: float) -> float:
     """Below this size a number of a kind whose largest magnitude is ``scale`` is 0.
 
     ``max(ROUNDING_SI, ROUNDING_REL * scale)``: relative to the largest of its kind, and
-    never below :data:`ROUNDING_SI` in SI units.
+    never below `ROUNDING_SI` in SI units.
     """
     return max(ROUNDING_SI, ROUNDING_REL * float(scale)) if math.isfinite(scale) else ROUNDING_SI
 
@@ -79,7 +79,7 @@ def round_off(values: ArrayLike, scale: float | None = None) -> NDArray[np.float
         Numbers of one kind (one quantity, SI units); NaN and infinity are kept.
     scale
         The largest magnitude of that kind; by default the largest finite one of
-        ``values``. A number within :func:`rounding_tolerance` of 0 becomes 0.
+        ``values``. A number within `rounding_tolerance` of 0 becomes 0.
     """
     array = np.asarray(values, dtype=float)
     if scale is None:
@@ -167,8 +167,8 @@ def case_line(analysis: Analysis) -> str:
 def peak_values(analysis: Analysis) -> list[tuple[str, list[tuple[float, str, float | None]]]]:
     """Per joint: its name and, per part, ``(value, unit, time [s])`` at the peak.
 
-    The value is signed, in the unit shown (:func:`effort_scale`), and exactly 0 when the
-    effort is zero but for rounding (:func:`rounding_tolerance`); the time is ``None``
+    The value is signed, in the unit shown (`effort_scale`), and exactly 0 when the
+    effort is zero but for rounding (`rounding_tolerance`); the time is ``None``
     when the effort is zero everywhere (no peak, no time).
     """
     peaks = {(p.joint, p.part): p for p in analysis.peaks()}
@@ -184,7 +184,7 @@ def peak_values(analysis: Analysis) -> list[tuple[str, list[tuple[float, str, fl
 
 
 def when(time_s: float | None, unit: str = " s") -> str:
-    """A peak's time as ``0.427 s``, or :data:`NO_TIME` for a series zero everywhere."""
+    """A peak's time as ``0.427 s``, or `NO_TIME` for a series zero everywhere."""
     return NO_TIME if time_s is None else f"{time_s:.3f}{unit}"
 
 
@@ -214,7 +214,7 @@ def verdict_line(analysis: Analysis) -> str:
     """The quasi-static verdict in one line: the largest inertial share, the 1 % speed-up.
 
     Joints holding under 1 % of their effort limit are left out, as in ``summary.json``
-    (:func:`rrp_pin.design.quasi_static.quasi_static`), and named.
+    (`rrp_pin.design.quasi_static.quasi_static`), and named.
     """
     verdict = analysis.quasi_static
     shares = [

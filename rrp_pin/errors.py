@@ -1,6 +1,6 @@
 """Exceptions raised by rrp-pin.
 
-Every error the package raises on purpose derives from :class:`RRPError`. Each subclass
+Every error the package raises on purpose derives from [`RRPError`][rrp_pin.RRPError]. Each subclass
 keeps the offending value as attributes and builds its own one-line message, so the
 command line can print ``str(error)`` and nothing else.
 """
@@ -34,7 +34,7 @@ def abbreviate(value: object, limit: int = MAX_VALUE_CHARS) -> str:
     Parameters
     ----------
     value
-        Any value; a string value is quoted as by :func:`repr`.
+        Any value; a string value is quoted as by `repr`.
     limit
         The most characters the text may have, ``...`` included.
     """
@@ -80,7 +80,7 @@ class InvalidValueError(RRPError, ValueError):
         Where the value came from, e.g. ``"[arm] d1"`` or ``"q"``.
     value
         The offending value, as given (the message shows at most
-        :data:`MAX_VALUE_CHARS` characters of it).
+        `MAX_VALUE_CHARS` characters of it).
     expected
         What would be valid, phrased to complete "expected ...".
     hint

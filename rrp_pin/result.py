@@ -1,11 +1,12 @@
 """The result of an analysis: samples, holding efforts, sizing, and the table of them all.
 
-An :class:`Analysis` is what :func:`rrp_pin.analyze` returns: the samples, their holding
+An [`Analysis`][rrp_pin.Analysis] is what [`rrp_pin.analyze`][] returns: the samples, their holding
 efforts, the joint motion that moves the tip along the task (the RRP arm's rates are the
 exact derivatives of its closed-form inverse kinematics, a robot's solve ``J qd = v`` and
 ``J qdd + Jdot qd = a``) and the inertial efforts ``M qdd + C qd`` it takes. It checks itself
-(:meth:`Analysis.check`), gives the ``reactions.csv`` table as columns
-(:meth:`Analysis.columns`) or as a pandas DataFrame (:meth:`Analysis.to_dataframe`), and
+([`Analysis.check`][rrp_pin.result.Analysis.check]), gives the ``reactions.csv`` table as columns
+([`Analysis.columns`][rrp_pin.result.Analysis.columns]) or as a pandas DataFrame
+([`Analysis.to_dataframe`][rrp_pin.result.Analysis.to_dataframe]), and
 shows its case and peaks in Jupyter (Markdown and HTML).
 """
 
@@ -66,7 +67,7 @@ class Peak:
         ``"gravity"``, ``"force"`` or ``"total"``.
     value
         The signed effort at the peak [N·m or N]; exactly 0 when the effort is zero but
-        for rounding (:func:`rrp_pin.describe.rounding_tolerance`).
+        for rounding (`rrp_pin.describe.rounding_tolerance`).
     time_s
         When it occurs [s] (the first time, if several).
     zero
@@ -110,14 +111,15 @@ class Analysis:
         Holding efforts against the tip force [N·m or N], shape ``(N, n)``.
     path_warnings
         One-line warnings about the path that do not stop the analysis (a segment near
-        the theta1 axis); :attr:`warnings` adds those about the joints' limits.
+        the theta1 axis); [`warnings`][rrp_pin.result.Analysis.warnings] adds those about the
+        joints' limits.
     fine_motion
         Makes the same motion on a fine grid of times (every phase of every segment,
         both sides of each jump of the acceleration), for the motors' time integrals:
-        :attr:`fine`.
+        [`fine`][rrp_pin.result.Analysis.fine].
     time_weights
         Quadrature weights [s] of the samples, ``∫ f dt = sum(w f)``, when they are a
-        fine grid (:func:`rrp_pin.analysis.fine_grid`).
+        fine grid (`rrp_pin.analysis.fine_grid`).
     """
 
     case: Case
@@ -143,7 +145,7 @@ class Analysis:
     def moment(self) -> Array:
         """Holding efforts against the case's tip moment, ``-J_w(q)^T M`` [N·m or N].
 
-        Part of :attr:`force` (the tip load is the wrench ``[F; M]``); zeros without a
+        Part of `force` (the tip load is the wrench ``[F; M]``); zeros without a
         moment.
         """
         if not any(self.case.moment_world):
@@ -156,7 +158,7 @@ class Analysis:
 
         The bias of every bound on a tip force (sizing's worst direction, the force
         capability, the polytopes): the tip moment is held like gravity (a payload's
-        weight is in :attr:`gravity`).
+        weight is in `gravity`).
         """
         return self.gravity + self.moment
 
@@ -167,7 +169,7 @@ class Analysis:
 
     @property
     def segment(self) -> NDArray[np.int64]:
-        """The segment each sample belongs to, 1 for the first (:class:`~rrp_pin.Task`)."""
+        """The segment each sample belongs to, 1 for the first ([`Task`][rrp_pin.Task])."""
         return self.task.segment_index(self.t_s) + 1
 
     @property
@@ -199,7 +201,7 @@ class Analysis:
         """Joint velocities [rad/s or m/s] at the samples, ``J qd = v_tip``, ``(N, n)``.
 
         The RRP arm's are the exact time derivatives of its closed-form inverse
-        kinematics (:func:`rrp_pin.model.kinematics.ik_rates`).
+        kinematics (`rrp_pin.model.kinematics.ik_rates`).
         """
         return self._rates[0]
 
@@ -223,15 +225,16 @@ class Analysis:
 
     @functools.cached_property
     def quasi_static(self) -> QuasiStatic:
-        """How far the quasi-static table is off (:func:`rrp_pin.design.quasi_static`).
+        """How far the quasi-static table is off (`rrp_pin.design.quasi_static`).
 
-        Joints holding under 1 % of their effort limit (:attr:`sizing`'s) are left out.
+        Joints holding under 1 % of their effort limit
+        ([`sizing`][rrp_pin.result.Analysis.sizing]'s) are left out.
         """
         return quasi_static(self.joint_names, self.total, self.inertial, self.sizing.effort_limits)
 
     @functools.cached_property
     def capacity(self) -> Capacity:
-        """Force capability at every sample (:func:`rrp_pin.design.capacity.force_capacity`)."""
+        """Force capability at every sample (`rrp_pin.design.capacity.force_capacity`)."""
         return force_capacity(
             self.tip_jacobians,
             self.bias,
@@ -243,7 +246,7 @@ class Analysis:
 
     @functools.cached_property
     def polytopes(self) -> list[ForcePolytope]:
-        """The force polytope (vertices, faces) at every sample, :attr:`bias` as the bias."""
+        """The force polytope (vertices, faces) at every sample, ``bias`` as the bias."""
         return self.polytopes_at(range(len(self.t_s)))
 
     def polytopes_at(self, samples: Sequence[int]) -> list[ForcePolytope]:
@@ -258,7 +261,7 @@ class Analysis:
 
     @functools.cached_property
     def motors(self) -> MotorSizing:
-        """What each motor must deliver (:func:`rrp_pin.design.motor_sizing.size_motors`)."""
+        """What each motor must deliver (`rrp_pin.design.motor_sizing.size_motors`)."""
         fine = self.fine if self.fine is not None else self
         limits = np.asarray(self.arm.model.velocityLimit, dtype=float)
         return _without_round_off(size_motors(self.joint_names, self, fine, limits))
@@ -286,14 +289,14 @@ class Analysis:
 
     @functools.cached_property
     def sizing(self) -> Sizing:
-        """Actuator sizing along the path (:func:`rrp_pin.size_actuators`)."""
+        """Actuator sizing along the path ([`rrp_pin.size_actuators`][])."""
         return size_actuators(self)
 
     def peaks(self) -> list[Peak]:
         """Peak magnitude of every joint's gravity, force, total, inertial and dynamic effort.
 
         Round-off of zero is 0 (relative to the largest effort of the analysis, every part
-        and joint: :func:`rrp_pin.describe.round_off`), and a peak of 0 is ``zero``.
+        and joint: `rrp_pin.describe.round_off`), and a peak of 0 is ``zero``.
         """
         parts = {part: getattr(self, part) for part in (*PARTS, *DYNAMIC_PARTS)}
         scale = max(float(np.max(np.abs(series), initial=0.0)) for series in parts.values())
@@ -315,13 +318,13 @@ class Analysis:
         return np.unique(np.concatenate([np.minimum(switches, len(self.t_s) - 1), *peaks]))
 
     def check(self, *, position_tol_m: float = 1e-9, time_tol_s: float = 1e-9) -> None:
-        """Check the samples against each other; raise :class:`ResultCheckError` if not.
+        """Check the samples against each other; raise ``ResultCheckError`` if not.
 
         Checks that the joints put the tip on the sampled points (Pinocchio's forward
         kinematics of the model), that the points lie on the task's segments at the
         profile's distance, that the times increase from 0 to T and include every
         segment's start, t1, t2 and end, and that the sizing is consistent
-        (:meth:`rrp_pin.Sizing.check`).
+        ([`rrp_pin.Sizing.check`][rrp_pin.design.sizing.Sizing.check]).
 
         Parameters
         ----------
@@ -350,7 +353,7 @@ class Analysis:
     def columns(self) -> list[Column]:
         """The columns of ``reactions.csv`` as ``(header, values)`` pairs, in order.
 
-        See :func:`rrp_pin.table.table_columns`.
+        See `rrp_pin.table.table_columns`.
         """
         from rrp_pin.table import table_columns
 
@@ -378,7 +381,7 @@ class Analysis:
 
 
 def _without_round_off(motors: MotorSizing) -> MotorSizing:
-    """The motors' figures with round-off of zero set to 0 (:func:`describe.round_off`).
+    """The motors' figures with round-off of zero set to 0 (`describe.round_off`).
 
     Each kind against its largest over the joints: speeds, efforts (peak and RMS
     together), powers, and works (net and delivered together). A joint that never moves

@@ -1,6 +1,6 @@
 """The config schema: every table and key a config may hold, its kind, unit and meaning.
 
-:mod:`rrp_pin.config` reads configs against it; ``docs/usage.md`` documents it (a test
+`rrp_pin.config` reads configs against it; ``docs/usage.md`` documents it (a test
 keeps the two equal).
 """
 
@@ -23,7 +23,7 @@ class KeySpec:
     unit
         SI unit of the value.
     field
-        The :class:`~rrp_pin.case.Case` (or :class:`~rrp_pin.model.ArmParams`) field
+        The [`Case`][rrp_pin.Case] (or [`ArmParams`][rrp_pin.ArmParams]) field
         it fills.
     doc
         One-line meaning.

@@ -211,19 +211,26 @@ def test_make_docs_fails_on_a_broken_link_or_cross_reference(tmp_path):
     assert "--strict" in _docs_build_command()
     docs = tmp_path / "docs"
     docs.mkdir()
-    (docs / "index.md").write_text(
-        "[Case][rrp_pin.Case] is known.\n\n::: rrp_pin.case.seed_case\n", encoding="utf-8"
+    code = tmp_path / "code"  # a module of the test's own: its docstrings are known
+    code.mkdir()
+    (code / "tiny.py").write_text(
+        '"""A tiny module."""\n\n\ndef seed():\n    """The seed, made by [`made`][tiny.made]."""\n'
+        '\n\ndef made():\n    """Made."""\n',
+        encoding="utf-8",
     )
-    (docs / "other.md").write_text("# Other\n\n::: rrp_pin.case.Case\n", encoding="utf-8")
+    (docs / "index.md").write_text(
+        "[made][tiny.made] is known.\n\n::: tiny.seed\n", encoding="utf-8"
+    )
+    (docs / "other.md").write_text("# Other\n\n::: tiny.made\n", encoding="utf-8")
     config = tmp_path / "mkdocs.yml"
     config.write_text(
         f"site_name: t\ndocs_dir: {docs}\nnav: [index.md, other.md]\nplugins:\n  - autorefs\n"
-        f"  - mkdocstrings:\n      handlers:\n        python:\n          paths: [{ROOT}]\n",
+        f"  - mkdocstrings:\n      handlers:\n        python:\n          paths: [{code}]\n",
         encoding="utf-8",
     )
     assert _mkdocs_build(config, tmp_path / "ok").returncode == 0
     for broken, message in [
-        ("[no such thing][rrp_pin.NoSuchThing]", "Could not find cross-reference target"),
+        ("[no such thing][tiny.NoSuchThing]", "Could not find cross-reference target"),
         ("[no such page](nope.md)", "nope.md"),
     ]:
         (docs / "index.md").write_text(broken + "\n", encoding="utf-8")
@@ -773,11 +780,6 @@ def test_the_usage_pages_options_are_the_command_lines(capsys):
 _SPHINX_ROLE = re.compile(r":(?:func|class|meth|mod|data|attr|exc|obj|const):(?=`|<code>)")
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="issue 24: the package's docstrings still hold Sphinx roles; once they are converted "
-    "to mkdocstrings' cross-references this passes: remove the marker",
-)
 def test_no_page_of_the_site_shows_a_sphinx_role(site):
     """Cross-references are mkdocstrings' (``[`Case`][rrp_pin.Case]``), so none shows as text.
 

@@ -1,8 +1,8 @@
 """What the actuators must hold: sizing along the path, and the RRP arm's workspace envelope.
 
-Modules: :mod:`~rrp_pin.design.sizing` and :mod:`~rrp_pin.design.envelope` (its function
+Modules: `sizing` and `envelope` (its function
 ``envelope`` is ``rrp_pin.envelope``). Uses
-:mod:`rrp_pin.model`; the results are drawn and written by :mod:`rrp_pin.outputs`.
+`rrp_pin.model`; the results are drawn and written by `rrp_pin.outputs`.
 """
 
 from rrp_pin.design.envelope import Envelope

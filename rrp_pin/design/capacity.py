@@ -88,7 +88,7 @@ def capacity_every_direction(
 ) -> tuple[Array, Index]:
     """The largest force magnitude [N] held in every direction, and the joint that limits it.
 
-    Parameters are those of :func:`capacity_along`; ``zero_tol`` applies to ``|J_j|``.
+    Parameters are those of `capacity_along`; ``zero_tol`` applies to ``|J_j|``.
     """
     lim = np.where(_limited(limits), limits, np.inf)
     reach = np.linalg.norm(jacobians, axis=1)  # |J_j|, (N, n)

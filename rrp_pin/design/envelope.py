@@ -3,9 +3,9 @@
 Over a grid of theta2 (elevation) and s3 (reach), and for each of those over theta1 (the
 azimuth, which matters when the force or gravity is not along the theta1 axis), the peak
 ``|gravity + force|`` per joint: the actuator each joint needs to hold the load anywhere;
-and the weakest force capability in every direction (:mod:`rrp_pin.design.capacity`,
+and the weakest force capability in every direction (`rrp_pin.design.capacity`,
 gravity as the bias), over theta1 too: the largest tip force held anywhere at that pose.
-:mod:`rrp_pin.outputs.envelope_map` draws it as heat maps with the analysed path on them.
+`rrp_pin.outputs.envelope_map` draws it as heat maps with the analysed path on them.
 """
 
 from __future__ import annotations

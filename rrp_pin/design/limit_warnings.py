@@ -40,7 +40,7 @@ def velocity_warnings(
         The URDF's velocity limit of each joint [rad/s or m/s].
     skip
         Joints another warning covers (the RRP arm's theta1, see
-        :mod:`rrp_pin.motion.axis_warning`).
+        `rrp_pin.motion.axis_warning`).
     """
     out = []
     for j, name in enumerate(joint_names):

@@ -21,7 +21,7 @@ Array = NDArray[np.float64]
 
 
 class Moving(Protocol):
-    """Samples of a motion (:class:`rrp_pin.Analysis` is one).
+    """Samples of a motion ([`rrp_pin.Analysis`][] is one).
 
     Attributes
     ----------

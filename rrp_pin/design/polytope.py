@@ -1,14 +1,14 @@
 """The force polytope itself: its vertices and faces, pose by pose, batch-vectorised.
 
 The tip forces held at a pose, ``{F : b_j - L_j <= J_j . F <= b_j + L_j}`` for every
-joint with a limit (see :mod:`rrp_pin.design.capacity`), are bounded by ``2n`` planes.
+joint with a limit (see `rrp_pin.design.capacity`), are bounded by ``2n`` planes.
 Every vertex lies on three of them: all plane triples are solved at once over the batch
 (``C(2n, 3)`` of them: 20 for three joints, 220 for six), and the solutions that satisfy
 every slab are the vertices. A face is the vertices on one plane, in order around it. With exactly
 three limited joints the polytope is the box of efforts mapped through ``J^-T``: its eight
 corners for every pose in one solve.
 Where fewer than three independent planes bound the set (a singular pose, joints without
-limits) it is unbounded and has no vertices. Past :data:`MAX_TRIPLES` triples (more than
+limits) it is unbounded and has no vertices. Past `MAX_TRIPLES` triples (more than
 twelve limited joints: a hundred joints would be 1.3 million triples a pose) each pose goes
 through SciPy's halfspace intersection (Qhull) instead, from the deepest point inside
 (a linear program), at a cost that grows with the vertices, not the triples.
@@ -154,7 +154,7 @@ def force_polytopes(
 
 
 def _triple_vertices(normals: Array, offsets: Array, slack: Array, rank_tol: float) -> list[Array]:
-    """Every pose's vertices, from all plane triples at once (:data:`MAX_TRIPLES` at most)."""
+    """Every pose's vertices, from all plane triples at once (`MAX_TRIPLES` at most)."""
     triples = np.array(list(itertools.combinations(range(normals.shape[1]), 3)), dtype=np.int64)
     a = normals[:, triples]  # (N, T, 3, 3)
     b = np.take_along_axis(offsets[:, None, :], triples[None], axis=2)  # (N, T, 3)

@@ -9,7 +9,7 @@ effort to hold the arm). Running the same path ``k`` times faster (``v_max k``,
 Left out of the shares and the speed-up: joints with no holding effort, and joints whose
 peak ``|total|`` is under 1 % of their effort limit (a wrist holding 0.08 N·m of its
 28 N·m: a share of it says nothing about sizing, and would set the speed). Those the
-motion loads are listed as moved-only (:attr:`QuasiStatic.unloaded_but_moved`).
+motion loads are listed as moved-only (`QuasiStatic.unloaded_but_moved`).
 """
 
 from __future__ import annotations
@@ -130,7 +130,7 @@ def quasi_static(
         Holding and inertial efforts [N·m or N], shape ``(N, n)``.
     effort_limits
         Effort limit of each joint [N·m or N] (``inf``: none); a joint whose peak
-        ``|total|`` is under 1 % of its limit is left out (:data:`LIGHT_SHARE`).
+        ``|total|`` is under 1 % of its limit is left out (`LIGHT_SHARE`).
         ``None``: no joint is left out for it.
     zero_tol
         A joint whose peak ``|total|`` or ``|inertial|`` stays below this [N·m or N] is

@@ -30,7 +30,7 @@ Array = NDArray[np.float64]
 
 
 class Loaded(Protocol):
-    """What sizing reads of an analysis; :class:`rrp_pin.Analysis` is one.
+    """What sizing reads of an analysis; [`rrp_pin.Analysis`][] is one.
 
     Attributes
     ----------
@@ -110,7 +110,7 @@ class Sizing:
         return 1.0 - np.nanmax(self.utilisation, axis=1)
 
     def check(self, *, tol: float = 1e-12) -> None:
-        """Raise :class:`ResultCheckError` if the numbers contradict each other.
+        """Raise ``ResultCheckError`` if the numbers contradict each other.
 
         The worst direction can never be below the actual force's utilisation, and the
         capacity is never negative.

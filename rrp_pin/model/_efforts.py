@@ -2,10 +2,10 @@
 
 Each method takes one configuration of shape ``(n,)`` or a batch ``(N, n)`` in joint
 coordinates (one angle [rad] or length [m] per driven joint, see
-:mod:`rrp_pin.model.coordinates`) and returns the same leading shape. From
-:data:`rrp_pin.model.statics.BATCH_MIN` configurations on, gravity and a constant tip
+`rrp_pin.model.coordinates`) and returns the same leading shape. From
+`rrp_pin.model.statics.BATCH_MIN` configurations on, gravity and a constant tip
 force go through Pinocchio's threaded batch RNEA
-(:class:`rrp_pin.model.statics.BatchStatics`); fewer go through a plain loop, which is
+(`rrp_pin.model.statics.BatchStatics`); fewer go through a plain loop, which is
 cheaper for them.
 
 Every method may be called from several threads at once on one robot: each call works on
@@ -124,7 +124,8 @@ class Efforts:
         """Holding efforts against a moment on the tip's link, ``-J_w(q)^T M`` [N·m or N].
 
         ``J_w`` is the angular part of the tip frame's Jacobian (``LOCAL_WORLD_ALIGNED``:
-        world axes). Together with :meth:`force_torques`, ``-J^T [F; M]`` for a wrench.
+        world axes). Together with [`force_torques`][rrp_pin.model.arm.Arm.force_torques], ``-J^T
+        [F; M]`` for a wrench.
 
         Parameters
         ----------

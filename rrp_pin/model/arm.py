@@ -40,7 +40,7 @@ Array = NDArray[np.float64]
 class Arm(Efforts):
     """The RRP arm: its parameters, URDF and Pinocchio model.
 
-    Build it with :func:`build_arm`. Methods take one configuration or point of shape
+    Build it with [`build_arm`][rrp_pin.build_arm]. Methods take one configuration or point of shape
     ``(3,)`` or a batch of shape ``(N, 3)`` and return the same shape.
 
     Attributes

@@ -5,7 +5,7 @@ Pinocchio results against. Signs follow the holding convention: the effort the a
 apply to keep the arm at rest.
 
 * Tip force (eqs. 2.6-2.8): ``tau = -J(q)^T F`` with ``J`` from
-  :func:`rrp_pin.model.kinematics.tip_jacobian`.
+  `rrp_pin.model.kinematics.tip_jacobian`.
 * Gravity (eqs. 2.13-2.15, generalised to any gravity vector, to link 2 of length
   ``a2`` and to link masses off the base): ``tau = dV/dq`` with
   ``V = -g . (m1 c1 + m2 c2 + m3 c3)``, ``c2 = R2 + (a2/2) u`` and

@@ -5,7 +5,7 @@ Outside, every driven joint has one coordinate: revolute and continuous joints a
 unit vector ``(cos, sin)`` (two entries of ``q``, one of ``v``), and a mimic joint (read
 with ``mimic=True``) has no entry at all: it follows its leader, and Pinocchio applies the
 chain rule to its efforts and Jacobian columns. The coordinates are therefore the entries
-of ``v``, in order; :class:`JointCoordinates` maps them to and from ``q``.
+of ``v``, in order; `JointCoordinates` maps them to and from ``q``.
 """
 
 from __future__ import annotations
@@ -136,7 +136,7 @@ class JointCoordinates:
     def from_q(self, q: Array) -> Array:
         """Coordinates for Pinocchio configurations of shape ``(N, nq)``: ``(N, size)``.
 
-        A continuous joint's angle is in ``(-pi, pi]``; see :meth:`unwrap` for a series.
+        A continuous joint's angle is in ``(-pi, pi]``; see `unwrap` for a series.
         """
         q = np.asarray(q, dtype=float)
         if self.is_identity:

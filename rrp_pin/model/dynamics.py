@@ -1,11 +1,11 @@
 """Inverse dynamics of any Pinocchio model: the inertial efforts and the tip's drift.
 
 ``inertial = M(q) qdd + C(q, qd) qd`` is RNEA without gravity (the holding efforts of
-:mod:`rrp_pin.model.statics` carry gravity and the tip load); the tip's drift ``Jdot qd``
+`rrp_pin.model.statics` carry gravity and the tip load); the tip's drift ``Jdot qd``
 is the classical acceleration of the tip point when ``qdd = 0``, in
 ``LOCAL_WORLD_ALIGNED`` (world axes). Batches are ``(N, nq)`` configurations with
-``(N, nv)`` velocities and accelerations; from :data:`rrp_pin.model.statics.BATCH_MIN`
-samples on, :class:`BatchDynamics` runs RNEA on every core with ``rneaInParallel``.
+``(N, nv)`` velocities and accelerations; from `rrp_pin.model.statics.BATCH_MIN`
+samples on, `BatchDynamics` runs RNEA on every core with ``rneaInParallel``.
 """
 
 from __future__ import annotations
@@ -84,7 +84,7 @@ class BatchDynamics:
         self._pool = pin.ModelPool(_without_gravity(model), self.threads)
 
     def inertial_torques(self, qs: Array, qds: Array, qdds: Array) -> Array:
-        """As :func:`inertial_torques`, on every core."""
+        """As `inertial_torques`, on every core."""
         import pinocchio as pin
 
         columns = [np.asfortranarray(np.asarray(x, dtype=float).T) for x in (qs, qds, qdds)]

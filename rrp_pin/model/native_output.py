@@ -1,16 +1,16 @@
 """What C++ libraries read and print: the URDF as urdfdom reads it, and their terminal lines.
 
-:func:`parse_urdf` reads a URDF with expat without namespaces, as urdfdom's TinyXML does
+`parse_urdf` reads a URDF with expat without namespaces, as urdfdom's TinyXML does
 (a ``<link xmlns="...">`` is a link to both), refuses a DOCTYPE (and so any entity) and
-processing instructions, and stops past :data:`MAX_ELEMENTS` elements or
-:data:`MAX_XML_DEPTH` levels; :func:`canonical_text` writes the tree back out: the one
+processing instructions, and stops past `MAX_ELEMENTS` elements or
+`MAX_XML_DEPTH` levels; `canonical_text` writes the tree back out: the one
 document Pinocchio is given, the one that was checked.
 
 urdfdom (inside Pinocchio) writes its parse errors straight to file descriptors 1 and 2,
 past Python's ``sys.stdout``: ``contextlib.redirect_stderr`` cannot stop them. While
-:func:`captured` is active both descriptors point to a temporary file, whose text is
+`captured` is active both descriptors point to a temporary file, whose text is
 handed back so that its detail can go into the one line the user sees. The descriptors
-are the process's, so one thread at a time redirects them (:data:`_REDIRECTING`): two at
+are the process's, so one thread at a time redirects them (`_REDIRECTING`): two at
 once would each save the other's temporary file as "the" stderr and leave it there.
 """
 
@@ -63,7 +63,7 @@ os.register_at_fork(after_in_child=_fresh_lock_in_child)
 
 
 class Captured:
-    """The text written to descriptors 1 and 2 while :func:`captured` was active."""
+    """The text written to descriptors 1 and 2 while `captured` was active."""
 
     def __init__(self) -> None:
         self.text = ""
@@ -76,7 +76,7 @@ class Captured:
 
 @contextlib.contextmanager
 def captured() -> Iterator[Captured]:
-    """Send what native code writes to stdout and stderr into a :class:`Captured`.
+    """Send what native code writes to stdout and stderr into a `Captured`.
 
     One thread at a time: another thread's capture waits until this one has put the
     descriptors back (and what other threads print meanwhile is captured too).
@@ -112,10 +112,10 @@ def parse_urdf(text: str, source: str) -> ET.Element:
     ------
     ModelBuildError
         If the text is not XML (the message gives the line and column), has a DOCTYPE or a
-        processing instruction, nests elements deeper than :data:`MAX_XML_DEPTH`, or its
+        processing instruction, nests elements deeper than `MAX_XML_DEPTH`, or its
         root is not ``<robot>``.
     ModelLimitError
-        If it is longer than :data:`MAX_URDF_BYTES` or has more than :data:`MAX_ELEMENTS`
+        If it is longer than `MAX_URDF_BYTES` or has more than `MAX_ELEMENTS`
         elements.
     """
     if len(text) > MAX_URDF_BYTES:
@@ -172,6 +172,6 @@ def canonical_text(root: ET.Element) -> str:
 
     Written from the tree, it has no comments, no DOCTYPE, and attributes as expat read them
     (whitespace normalised), so urdfdom reads the numbers
-    :func:`~rrp_pin.model.urdf_check.check_urdf` checked.
+    `check_urdf` checked.
     """
     return ET.tostring(root, encoding="unicode")

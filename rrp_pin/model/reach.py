@@ -2,7 +2,7 @@
 
 The tip is reachable where its distance from R2 = (0, 0, d1) lies in the stroke
 ``[a2, s3_max]``, and off the theta1 axis (x = y = 0), where theta1 is undefined. Whole
-straight segments are checked in closed form by :mod:`rrp_pin.motion.workspace`.
+straight segments are checked in closed form by `rrp_pin.motion.workspace`.
 """
 
 from __future__ import annotations

@@ -1,12 +1,12 @@
 """Any serial arm from a URDF: its Pinocchio model (locked joints removed) and its statics.
 
-The same methods as :class:`rrp_pin.model.arm.Arm`: ``fk``, ``gravity_torques``,
+The same methods as [`rrp_pin.model.arm.Arm`][rrp_pin.Arm]: ``fk``, ``gravity_torques``,
 ``force_torques``, ``moment_torques``, ``tip_jacobian``, ``visual_model``, each for one
-configuration or a batch in joint coordinates (:mod:`rrp_pin.model.coordinates`: one
+configuration or a batch in joint coordinates (`rrp_pin.model.coordinates`: one
 angle or length per driven joint; continuous joints by their angle, mimic joints
 following their leaders), efforts in the holding convention of
-:mod:`rrp_pin.model.statics`. The URDF's numbers are checked first
-(:mod:`rrp_pin.model.urdf_check`); locked joints are held at their ``q_start`` value
+`rrp_pin.model.statics`. The URDF's numbers are checked first
+(`rrp_pin.model.urdf_check`); locked joints are held at their ``q_start`` value
 through ``pinocchio.buildReducedModel``.
 """
 
@@ -46,7 +46,7 @@ __all__ = [
 Array = NDArray[np.float64]
 
 MAX_STEM_CHARS = 200
-"""Longest stem of :attr:`Robot.urdf_filename` [characters, all ASCII: bytes too]; file
+"""Longest stem of `Robot.urdf_filename` [characters, all ASCII: bytes too]; file
 systems take 255 bytes a name."""
 
 TIP_OFFSET_FRAME = "rrp_pin_tip"
@@ -108,7 +108,7 @@ class Robot(Efforts):
 
     @property
     def tip_frame_id(self) -> int:
-        """Pinocchio frame index of the tip point's frame in :attr:`model`."""
+        """Pinocchio frame index of the tip point's frame in `model`."""
         return self._tip_id
 
     @property
@@ -134,21 +134,21 @@ class Robot(Efforts):
         The name is the URDF's ``<robot name="...">`` (else the spec's name), with every
         character other than ASCII letters, digits, ``.``, ``_`` and ``-`` replaced by
         ``_`` and leading dots removed (``robot`` if nothing is left). A name longer than
-        :data:`MAX_STEM_CHARS` is cut and ends in ``-`` and 12 hex digits of its SHA-256,
+        `MAX_STEM_CHARS` is cut and ends in ``-`` and 12 hex digits of its SHA-256,
         so that two long names stay two files and every file system takes the name.
         """
         name = self.full_model.name or Path(self.spec.name).stem
         return _safe_stem(name) + ".urdf"
 
     def visual_model(self) -> pinocchio.GeometryModel:
-        """The URDF's visual geometry, reduced like :attr:`model` (see :meth:`visuals`)."""
+        """The URDF's visual geometry, reduced like `model` (see ``visuals``)."""
         return self.visuals()[0]
 
     def visuals(self) -> tuple[pinocchio.GeometryModel, tuple[str, ...]]:
         """The visual geometry and a note for each mesh left out.
 
         A mesh file that is not found, or may not be read (outside the URDF's folder and
-        the package directories, too large: :mod:`rrp_pin.model.visuals`), is left out
+        the package directories, too large: `rrp_pin.model.visuals`), is left out
         (its link is drawn without it).
         """
         import pinocchio as pin
@@ -164,7 +164,7 @@ class Robot(Efforts):
 
 
 def _safe_stem(name: str) -> str:
-    """``name`` as a file name's stem: see :attr:`Robot.urdf_filename`."""
+    """``name`` as a file name's stem: see ``Robot.urdf_filename``."""
     stem = re.sub(r"[^A-Za-z0-9._-]", "_", name, flags=re.ASCII).lstrip(".") or "robot"
     if len(stem) <= MAX_STEM_CHARS:
         return stem
@@ -264,9 +264,9 @@ def load_robot(spec: RobotSpec) -> Robot:
         If the file cannot be read (or is not a regular file), is not valid XML or has a
         DOCTYPE, has a bad number (negative mass, NaN origin, ...), or a joint rrp-pin does
         not handle (floating, planar); the message names the element and, for urdfdom's own
-        errors, its detail. A :class:`~rrp_pin.errors.ModelLimitError` for a file, tree or
-        number past a limit (:mod:`rrp_pin.model.native_output`,
-        :mod:`rrp_pin.model.urdf_check`).
+        errors, its detail. A [`ModelLimitError`][rrp_pin.ModelLimitError] for a file, tree or
+        number past a limit (`rrp_pin.model.native_output`,
+        `rrp_pin.model.urdf_check`).
     InvalidValueError
         For an unknown robot, tip frame or locked joint, or a ``q_start`` of the wrong size.
     """

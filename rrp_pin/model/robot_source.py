@@ -9,9 +9,9 @@ posture the start defaults to. Files without a single link (xacro leftovers such
 ``ur3.urdf``) are skipped. Meshes are found through ``package://example-robot-data/...``,
 so the folder holding ``example-robot-data`` is the package directory.
 
-A URDF file is read by :func:`read_urdf`: a regular file only (a FIFO or ``/dev/zero`` is
+A URDF file is read by `read_urdf`: a regular file only (a FIFO or ``/dev/zero`` is
 refused, not waited on or read), at most
-:data:`~rrp_pin.model.native_output.MAX_URDF_BYTES`.
+`MAX_URDF_BYTES`.
 """
 
 from __future__ import annotations
@@ -181,7 +181,7 @@ def read_urdf(path: Path) -> str:
     ModelBuildError
         If the file is missing, not a regular file, not UTF-8, or cannot be read.
     ModelLimitError
-        If it is larger than :data:`MAX_URDF_BYTES`.
+        If it is larger than `MAX_URDF_BYTES`.
     """
     source = str(path)
     try:

@@ -1,6 +1,7 @@
 """What robot a case names: its URDF or example-robot-data name, tip, start and locks.
 
-A :class:`RobotSpec` only describes; :func:`rrp_pin.model.robot.load_robot` loads it.
+A [`RobotSpec`][rrp_pin.RobotSpec] only describes;
+[`rrp_pin.model.robot.load_robot`][rrp_pin.load_robot] loads it.
 """
 
 from __future__ import annotations
@@ -48,7 +49,7 @@ class RobotSpec:
     package_dirs
         Extra folders where ``package://`` meshes are looked up. Meshes are read only
         inside these, the URDF's folder and the package holding the URDF
-        (:mod:`rrp_pin.model.visuals`).
+        (`rrp_pin.model.visuals`).
     """
 
     urdf: str | None = None

@@ -1,6 +1,6 @@
 """Where a robot starts: its tip frame, ``q_start`` read as joint coordinates, or defaults.
 
-:func:`chain_summary` suggests the tip frame when the case names none: the end of the
+`chain_summary` suggests the tip frame when the case names none: the end of the
 URDF's longest chain of driven joints.
 
 ``q_start`` gives one angle [rad] or length [m] per driven joint. A list with one value
@@ -192,7 +192,7 @@ class ChainSummary:
 
 
 def chain_summary(root: ET.Element) -> ChainSummary:
-    """Summarise the tree of a URDF's root element (from :func:`.native_output.parse_urdf`)."""
+    """Summarise the tree of a URDF's root element (from `native_output.parse_urdf`)."""
     children: dict[str, list[tuple[str, bool]]] = {}
     parents, driven, mimic = set(), [], []
     for joint in root.findall("joint"):

@@ -2,15 +2,15 @@
 
 urdfdom (inside Pinocchio) takes a negative mass and gives efforts of 1e62, drops a whole
 ``<inertial>`` whose numbers it cannot read (``1_0``, ``2 ``), crashes on a chain of a few
-thousand joints and allocates n³ tensors for n joints. :func:`check_urdf` refuses such
+thousand joints and allocates n³ tensors for n joints. `check_urdf` refuses such
 files first, naming the link or joint, and returns the tree it checked, read by
-:func:`~rrp_pin.model.native_output.parse_urdf` as urdfdom reads it; Pinocchio is given
-that tree (:func:`~rrp_pin.model.native_output.canonical_text`), so the two read one
+`parse_urdf` as urdfdom reads it; Pinocchio is given
+that tree (`canonical_text`), so the two read one
 document. Its limits are the module's ``MAX_`` constants: the tree's size and depth, and
 numbers by magnitude; colours lie in [0, 1]; names have no control, format (bidirectional
 overrides, zero-width) or line- and paragraph-separator characters (visible ones, however
 hostile, are valid: the outputs escape them). A refusal for a limit is a
-:class:`~rrp_pin.errors.ModelLimitError`.
+[`ModelLimitError`][rrp_pin.ModelLimitError].
 """
 
 from __future__ import annotations
@@ -346,21 +346,21 @@ def _check_mimic_order(root: ET.Element, source: str) -> None:
 def check_urdf(text: str, source: str) -> ET.Element:
     """Check a URDF before Pinocchio reads it; return its root element.
 
-    Refuses what :func:`parse_urdf` refuses; invisible characters in names (Unicode
-    categories Cc, Cf, Zl and Zp); trees past :data:`MAX_LINKS`, :data:`MAX_DRIVEN_JOINTS`
-    or :data:`MAX_CHAIN_DEPTH`, links with two parents and loops; numbers urdfdom would read
+    Refuses what `parse_urdf` refuses; invisible characters in names (Unicode
+    categories Cc, Cf, Zl and Zp); trees past `MAX_LINKS`, `MAX_DRIVEN_JOINTS`
+    or `MAX_CHAIN_DEPTH`, links with two parents and loops; numbers urdfdom would read
     otherwise or not at all, non-finite ones and ones past the module's bounds (in origins,
     axes, shapes, colours, masses, inertias, limits, mimic rules, dynamics); negative masses,
-    moments of inertia (beyond round-off: :data:`INERTIA_ROUNDING`), efforts and velocities,
+    moments of inertia (beyond round-off: `INERTIA_ROUNDING`), efforts and velocities,
     zero joint axes and lower limits above upper ones. Give Pinocchio
-    :func:`~rrp_pin.model.native_output.canonical_text` of the returned root.
+    `canonical_text` of the returned root.
 
     Raises
     ------
     ModelBuildError
         One line naming the link or joint and the value.
     ModelLimitError
-        For a tree or a number past a limit (a :class:`ModelBuildError` too).
+        For a tree or a number past a limit (a [`ModelBuildError`][rrp_pin.ModelBuildError] too).
     """
     root = parse_urdf(text, source)
     _check_tree(root, source)

@@ -9,9 +9,9 @@ ROS lays packages out: its folder itself, or one or two levels above it with a
 (not empty, not ``.`` or ``..``) and ``rest`` a relative path without ``..``; any other
 ``package://`` path is not read. A mesh is read only from inside the URDF's folder, a
 package directory or that package, after symbolic links and ``..`` are resolved, only if
-it is a regular file, and only up to :data:`MAX_MESH_BYTES` a file and
-:data:`MAX_MESHES_BYTES` in all; at most
-:data:`MAX_VISUALS` visuals are drawn. Pinocchio is given each mesh by its resolved path,
+it is a regular file, and only up to `MAX_MESH_BYTES` a file and
+`MAX_MESHES_BYTES` in all; at most
+`MAX_VISUALS` visuals are drawn. Pinocchio is given each mesh by its resolved path,
 so it opens the file that was checked. Any other mesh is left out of the visuals (its link
 is drawn without it) with a one-line note saying which file and why; if Pinocchio still
 fails, the scene is drawn without the robot's visuals, again with a note.
@@ -151,7 +151,7 @@ class MeshLookup:
 def find_mesh(filename: str, urdf_path: Path, package_dirs: list[Path]) -> Path | None:
     """The mesh file a URDF's ``filename`` names, or None if it is not found or not allowed.
 
-    See :class:`MeshLookup` for where a mesh may be.
+    See `MeshLookup` for where a mesh may be.
     """
     return MeshLookup(urdf_path, package_dirs).locate(filename)[0]
 

@@ -7,7 +7,7 @@ expanded at run time with the ``xacro`` package, without ROS.
 
 xacro keeps its expansion state in module globals (the file and macro stacks, the include
 list, the substitution args), so two expansions at once in one process would read each
-other's args. Every expansion therefore runs under :data:`_EXPANDING`; processes each have
+other's args. Every expansion therefore runs under `_EXPANDING`; processes each have
 their own xacro, and a forked child gets a fresh lock.
 """
 
@@ -94,7 +94,7 @@ def render_with(mappings: Mapping[str, object]) -> str:
     The model reads its dimensions and masses with ``xacro.arg()``, which hands an arg's
     value to the expressions as it is: a string is read as a number, as on xacro's command
     line, and an object with arithmetic (a SymPy symbol) stays that object, so the URDF's
-    numbers become its expressions (:mod:`rrp_pin.symbolic`).
+    numbers become its expressions (`rrp_pin.symbolic`).
 
     Parameters
     ----------

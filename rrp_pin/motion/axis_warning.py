@@ -103,7 +103,7 @@ def axis_approach(
 
     The distance is exact (closed form on the segment). The peak rate is the largest of
     ``v(t) |c| / r^2`` on a grid of ``grid_points`` times plus the time of closest
-    approach. The path must not meet the axis (:func:`rrp_pin.motion.workspace.check_path`).
+    approach. The path must not meet the axis (`rrp_pin.motion.workspace.check_path`).
 
     Parameters
     ----------
@@ -141,14 +141,14 @@ def axis_approach(
 def axis_warnings(
     task: Task, *, near_axis_m: float, velocity_limit_radps: float
 ) -> tuple[str, ...]:
-    """One warning (:meth:`AxisApproach.warning`) per segment of ``task`` that needs one.
+    """One warning (`AxisApproach.warning`) per segment of ``task`` that needs one.
 
     Parameters
     ----------
     task
         The tip's segments; none may meet the axis.
     near_axis_m, velocity_limit_radps
-        As for :meth:`AxisApproach.warning`.
+        As for `AxisApproach.warning`.
     """
     several = len(task.segments) > 1
     approaches = (

@@ -74,7 +74,7 @@ def joint_accelerations(
     tip_acceleration_mps2
         Tip acceleration [m/s^2], world frame, shape ``(N, 3)``.
     jacobians
-        As for :func:`joint_velocities`.
+        As for `joint_velocities`.
 
     Returns
     -------

@@ -104,7 +104,7 @@ class TrapezoidalProfile:
         return np.select([t <= t1, t <= t2], [accel, cruise], decel)
 
     def time_at(self, s_m: ArrayLike) -> Array:
-        """Time [s] at which the motion has covered ``s_m`` [m] (inverse of :meth:`position`).
+        """Time [s] at which the motion has covered ``s_m`` [m] (inverse of ``position``).
 
         Distances are clamped to ``[0, length_m]``.
         """
@@ -121,7 +121,8 @@ class TrapezoidalProfile:
     ) -> int:
         """Number of grid samples ``0, 1/rate, ...`` up to T (t1, t2 and T come on top).
 
-        Parameters are those of :meth:`sample_times`.
+        Parameters are those of
+        [`sample_times`][rrp_pin.motion.profile.TrapezoidalProfile.sample_times].
 
         Raises
         ------

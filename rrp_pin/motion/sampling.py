@@ -77,7 +77,7 @@ def merged_times(
     Parameters
     ----------
     duration_s, rate_hz, max_samples, what
-        As for :func:`grid_count`.
+        As for `grid_count`.
     switch_times_s
         Times [s] that must be samples.
     merge_tol_s
@@ -92,7 +92,7 @@ def merged_times(
     Raises
     ------
     InvalidValueError
-        As :func:`grid_count`.
+        As `grid_count`.
     """
     count = grid_count(
         duration_s, rate_hz, merge_tol_s=merge_tol_s, max_samples=max_samples, what=what

@@ -1,7 +1,7 @@
 """A task of several moves: straight segments through via points, a rest at each.
 
 The tip starts at rest at the first point, runs a straight segment to the next point with
-its own time-optimal profile (:class:`~rrp_pin.motion.profile.TrapezoidalProfile`, the
+its own time-optimal profile ([`TrapezoidalProfile`][rrp_pin.TrapezoidalProfile], the
 same ``v_max`` and ``a_max`` for every segment), stops there, rests ``dwell_s`` and goes
 on; it ends at rest at the last point. A single move is a task of one segment.
 
@@ -75,7 +75,7 @@ class Segment:
 class Task:
     """Straight segments through ``points_m``, each timed by its own profile.
 
-    Build one with :meth:`through`.
+    Build one with [`through`][rrp_pin.motion.task.Task.through].
 
     Attributes
     ----------
@@ -116,7 +116,7 @@ class Task:
         ------
         InvalidValueError
             If a point equals the one before it (a segment of no length), if there are
-            fewer than two points or more than :data:`MAX_VIA_POINTS` via points, or if
+            fewer than two points or more than `MAX_VIA_POINTS` via points, or if
             ``dwell_s`` is negative or not finite.
         """
         points = np.asarray(points_m, dtype=float)
@@ -238,7 +238,7 @@ class Task:
     def acceleration_world(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> Array:
         """Tip acceleration [m/s^2], world frame, at task times ``t_s`` [s], ``(..., 3)``.
 
-        At a switch time, the side :meth:`acceleration` gives.
+        At a switch time, the side [`acceleration`][rrp_pin.motion.task.Task.acceleration] gives.
         """
         return self._along_segment(t_s, snap_tol_s, "acceleration")
 

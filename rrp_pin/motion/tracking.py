@@ -21,7 +21,7 @@ Array = NDArray[np.float64]
 
 
 class Trackable(Protocol):
-    """What tracking needs of a robot (:class:`rrp_pin.Robot` is one).
+    """What tracking needs of a robot ([`rrp_pin.Robot`][] is one).
 
     Attributes
     ----------

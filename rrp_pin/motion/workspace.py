@@ -1,6 +1,6 @@
 """Where the RRP arm can put its tip along a whole straight segment.
 
-Single points are checked by :mod:`rrp_pin.model.reach`.
+Single points are checked by `rrp_pin.model.reach`.
 
 The tip is reachable where its distance from R2 = (0, 0, d1) lies in the stroke
 ``[a2, s3_max]``, and off the theta1 axis (x = y = 0), where theta1 is undefined. Along a
@@ -172,7 +172,7 @@ def check_path(
     profile
         The motion along it, to say when the tip would reach the bad point.
     d1, stroke, reach_tol_m, axis_tol_m
-        As for :func:`first_exit`.
+        As for `first_exit`.
     start_time_s
         Task time [s] at which the segment starts; the error's times are task times.
     segment
@@ -223,12 +223,12 @@ def check_task(
     task
         The tip's segments and their timing.
     d1, stroke, reach_tol_m, axis_tol_m
-        As for :func:`first_exit`.
+        As for `first_exit`.
 
     Raises
     ------
     AxisSingularityError, UnreachableError
-        As :func:`check_path`, for the first segment that leaves the workspace; the
+        As `check_path`, for the first segment that leaves the workspace; the
         error names the segment when the task has several and gives task times.
     """
     several = len(task.segments) > 1

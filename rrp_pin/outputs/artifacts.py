@@ -4,7 +4,7 @@
 ``scene.html``, ``scene.png`` (when a Chromium is found), ``report.md``, ``equations.md``
 (when asked for) and ``summary.json``. They are written into a staging folder that
 replaces the output folder as a whole only when all are complete, under a lock
-(:func:`rrp_pin.outputs.files.staged_output`); ``summary.json`` lists them, so that the
+(`rrp_pin.outputs.files.staged_output`); ``summary.json`` lists them, so that the
 next run knows what it may replace.
 """
 
@@ -74,7 +74,7 @@ def _equations(analysis: Analysis, arm: Arm | Robot) -> EquationsText:
     """The arm's equations (with the tip moment's part when the case has a moment).
 
     The RRP arm's are shipped with the package (``rrp_pin/data/rrp_equations.json``,
-    :mod:`rrp_pin.symbolic.shipped`); a robot's are derived and checked.
+    `rrp_pin.symbolic.shipped`); a robot's are derived and checked.
     """
     from rrp_pin.symbolic.shipped import equations_text
 
@@ -117,7 +117,8 @@ def write_artifacts(
         arm only.
     with_equations
         Whether to write ``equations.md``, the holding efforts derived symbolically
-        (:func:`rrp_pin.equations`). The RRP arm's report shows them in any case.
+        ([`rrp_pin.equations`][rrp_pin.symbolic.equations.equations]). The RRP arm's report shows
+        them in any case.
     stopwatch
         Adds the wall time of the stages (analysis, snapshot, plots, writing) to it.
 
@@ -130,7 +131,7 @@ def write_artifacts(
     ------
     InvalidValueError
         If ``out_dir`` cannot be written, or holds anything an earlier run did not write
-        (:func:`rrp_pin.outputs.files.staged_output`); checked before anything is written.
+        (`rrp_pin.outputs.files.staged_output`); checked before anything is written.
     """
     from rrp_pin.outputs.browser import start_still
     from rrp_pin.outputs.scene import render_scene

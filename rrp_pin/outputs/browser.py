@@ -2,22 +2,22 @@
 
 Chromium is looked up as ``$RRP_PIN_CHROMIUM``, then ``chromium-headless-shell``,
 ``chromium``, ``chromium-browser``, ``google-chrome`` on ``PATH``
-(:func:`~rrp_pin.outputs.chromium.find_chromium`). The headless shell (Debian's
+(`find_chromium`). The headless shell (Debian's
 ``chromium-headless-shell``) draws the same pixels and starts on a sixth of the full
 browser's CPU time. It runs with no network (every host name fails to resolve), no GPU
 (SwiftShader WebGL) and a fresh profile, so a still depends on the file alone.
 
 meshcat's snapshot decodes its drawing commands with ``fetch`` of data URLs, so they land
 one by one, after the page has loaded, and a screenshot taken at the load would miss
-them. The page Chromium is shown is the snapshot rewritten (:func:`synchronous_page`): the
+them. The page Chromium is shown is the snapshot rewritten (`synchronous_page`): the
 commands are decoded and handed to the viewer in order while the page loads, then the
 animation is paused at the still's time and the control panel hidden, all before the load
 event at which ``--screenshot`` draws the picture.
 
-:func:`start_still` starts Chromium and returns at once, so that it renders on the other
-core while the caller draws the figures; :meth:`StillJob.wait` collects the picture. The
+`start_still` starts Chromium and returns at once, so that it renders on the other
+core while the caller draws the figures; `StillJob.wait` collects the picture. The
 page, the profile, Chromium's own ``TMPDIR`` and the picture live in a work folder that
-nothing outlives (:mod:`rrp_pin.outputs.chromium`).
+nothing outlives (`rrp_pin.outputs.chromium`).
 """
 
 from __future__ import annotations
@@ -94,7 +94,7 @@ def _commands_span(page: str) -> tuple[int, int] | None:
 def commands_of(page: str) -> str | None:
     """The drawing commands of a meshcat snapshot, as JavaScript that runs them in order.
 
-    Each command is decoded (:data:`DECODE_JS`) and handed to the viewer at once, in the
+    Each command is decoded (`DECODE_JS`) and handed to the viewer at once, in the
     page's order. None if the page is not laid out as meshcat writes its snapshots; ``""``
     if it has no commands.
     """
@@ -134,12 +134,12 @@ def still_page(page: str, time_s: float = 0.0) -> str:
 
 
 class StillJob:
-    """A still being rendered by a Chromium subprocess; :meth:`wait` for the picture.
+    """A still being rendered by a Chromium subprocess; `wait` for the picture.
 
-    Made by :func:`start_still`. Use it as a context manager (or call :meth:`close`) so
+    Made by `start_still`. Use it as a context manager (or call `close`) so
     that Chromium is stopped and its work folder removed even if the caller fails.
 
-    Chromium runs under a small ``sh`` (:func:`~rrp_pin.outputs.chromium.keeper_command`),
+    Chromium runs under a small ``sh`` (`keeper_command`),
     started before the page is written into the work folder, that starts Chromium once
     told to, reports its exit status on its stdout, then waits for this process to let go
     (close the pipe it reads) before it removes the work folder; if this process dies,
@@ -148,9 +148,9 @@ class StillJob:
     Parameters
     ----------
     page
-        The page to show, as :func:`still_page` made it.
+        The page to show, as `still_page` made it.
     png_path
-        Where the picture goes once :meth:`wait` returns.
+        Where the picture goes once `wait` returns.
     size_px
         Width and height of the picture [px].
     chromium
@@ -299,13 +299,13 @@ def start_still(
     html_path
         A meshcat static snapshot (``scene.html``).
     png_path
-        Where the PNG goes once :meth:`StillJob.wait` returns.
+        Where the PNG goes once `StillJob.wait` returns.
     time_s
         Animation time [s] of the still; the animation is paused there.
     size_px
         Width and height of the picture [px].
     chromium
-        The executable; :func:`find_chromium` when omitted.
+        The executable; `find_chromium` when omitted.
 
     Raises
     ------
@@ -326,16 +326,16 @@ def render_still(
     timeout_s: float = 120.0,
     **options: object,
 ) -> None:
-    """Render a still and wait for it: :func:`start_still` then :meth:`StillJob.wait`.
+    """Render a still and wait for it: `start_still` then `StillJob.wait`.
 
     Parameters
     ----------
     html_path, png_path
-        As for :func:`start_still`.
+        As for `start_still`.
     timeout_s
         Wall time [s] after which the render fails.
     **options
-        ``time_s``, ``size_px``, ``chromium`` of :func:`start_still`.
+        ``time_s``, ``size_px``, ``chromium`` of `start_still`.
 
     Raises
     ------

@@ -2,12 +2,12 @@
 
 Each still has one work folder, ``$TMPDIR/rrp-pin-<pid>-*`` (``<pid>`` that of the
 process that started it), which holds the page, Chromium's profile, its own ``TMPDIR``
-and the picture. Chromium is started by a small ``sh`` (:func:`keeper_command`) that
+and the picture. Chromium is started by a small ``sh`` (`keeper_command`) that
 outlives this process: it reports Chromium's exit status, waits until this process lets
 go of the pipe it reads, and removes the folder. When this process dies (SIGTERM,
 ``kill -9``) that pipe closes: the ``sh`` stops Chromium and removes the folder. Folders
 left when even that could not run (the ``sh`` killed too, a power cut) are removed when
-the next still starts (:func:`remove_stale_folders`).
+the next still starts (`remove_stale_folders`).
 """
 
 from __future__ import annotations
@@ -51,7 +51,7 @@ _NOT_FOUND = (
 def find_chromium() -> Path | None:
     """The Chromium executable to use, or ``None`` if there is none.
 
-    ``$RRP_PIN_CHROMIUM`` (:data:`CHROMIUM_ENV`) when it is set, a path or a name on
+    ``$RRP_PIN_CHROMIUM`` (`CHROMIUM_ENV`) when it is set, a path or a name on
     ``PATH`` (``None`` if it names no executable); else the first of
     ``chromium-headless-shell``, ``chromium``, ``chromium-browser``, ``google-chrome`` on
     ``PATH``.
@@ -68,7 +68,7 @@ def find_chromium() -> Path | None:
 
 
 def require_chromium() -> Path:
-    """:func:`find_chromium`, or the error that says why there is none.
+    """`find_chromium`, or the error that says why there is none.
 
     Raises
     ------
@@ -136,7 +136,7 @@ def work_folder(temp_dir: Path | None = None) -> Path:
     Parameters
     ----------
     temp_dir
-        Where; :func:`tempfile.gettempdir` when omitted.
+        Where; `tempfile.gettempdir` when omitted.
 
     Raises
     ------
@@ -150,7 +150,7 @@ def work_folder(temp_dir: Path | None = None) -> Path:
 def remove_stale_folders(temp_dir: Path | None = None) -> list[Path]:
     """Remove the work folders of processes that are gone.
 
-    Only folders named ``rrp-pin-<pid>-*`` (:data:`FOLDER_PREFIX`), owned by this user,
+    Only folders named ``rrp-pin-<pid>-*`` (`FOLDER_PREFIX`), owned by this user,
     whose ``<pid>`` is not a running process. Each is first renamed to a name with this
     process's pid, so that of several runs sweeping at once one removes it and the others
     leave it (and a sweep cut short is finished by the next).
@@ -158,7 +158,7 @@ def remove_stale_folders(temp_dir: Path | None = None) -> list[Path]:
     Parameters
     ----------
     temp_dir
-        The folder to sweep; :func:`tempfile.gettempdir` when omitted.
+        The folder to sweep; `tempfile.gettempdir` when omitted.
 
     Returns
     -------

@@ -2,7 +2,7 @@
 
 Math is written for GitHub and for the docs site (MkDocs with ``pymdownx.arithmatex``):
 ``$...$`` inline and one ``$$`` block per equation. The page is made from the plain text
-of a derivation (:class:`~rrp_pin.symbolic.text.EquationsText`), without SymPy, and holds
+of a derivation (`EquationsText`), without SymPy, and holds
 no timings, so the same arm always gives the same page.
 """
 

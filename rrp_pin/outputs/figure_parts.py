@@ -1,8 +1,8 @@
 """What every time-series figure shares: its axes stacked over time, and the switch marks.
 
-Used by :mod:`rrp_pin.outputs.plots` and :mod:`rrp_pin.outputs.motion_plots`. A figure's
+Used by `rrp_pin.outputs.plots` and `rrp_pin.outputs.motion_plots`. A figure's
 set-up (its axes and, at the first drawing, their ticks) costs about a quarter of its
-drawing time, so :class:`Figures` can hand out a figure already drawn and saved, emptied,
+drawing time, so `Figures` can hand out a figure already drawn and saved, emptied,
 instead of a new one: the pictures are the same to the byte (the tests check it).
 """
 
@@ -49,7 +49,7 @@ def new_figure(rows: int) -> tuple[Figure, list[Axes]]:
 
 
 def _emptied(axes: list[Axes]) -> None:
-    """Axes as :func:`new_figure` makes them: no artists, autoscaled, the colours restarted.
+    """Axes as `new_figure` makes them: no artists, autoscaled, the colours restarted.
 
     Every kind of artist the figures add goes (lines, texts and annotations, spans,
     collections, images, the legend), and the labels and title are blanked at their
@@ -73,7 +73,7 @@ def _emptied(axes: list[Axes]) -> None:
 
 
 class Figures:
-    """Where each figure's stacked axes come from (:func:`new_figure`).
+    """Where each figure's stacked axes come from (`new_figure`).
 
     Parameters
     ----------

@@ -6,7 +6,7 @@ with one atomic exchange of the two folders (Linux ``renameat2(RENAME_EXCHANGE)`
 that is missing, two renames of whole folders, the old one first, recorded beforehand in
 ``.rrp-<key>.swap``), then removes the old folder's files. All of it happens under an OS
 file lock beside the output folder (``.rrp-<key>.lock``,
-:func:`rrp_pin.outputs.folder_lock.locked`): a second run into the same folder waits, and
+`rrp_pin.outputs.folder_lock.locked`): a second run into the same folder waits, and
 says so. Under the lock, a run first finishes what a killed run left: the old folder that
 the journal records as moved aside, if its replacement never came, is put back (no other
 folder ever is), and staging and old folders are removed.
@@ -14,7 +14,7 @@ folder ever is), and staging and old folders are removed.
 Nothing a run did not write is deleted: an existing output folder is replaced only when it
 is empty, or when every entry in it is a file that an earlier run listed in its
 ``summary.json`` (or one of the names a run writes); otherwise the run stops with one line
-before touching anything (:func:`check_output_folder` tells so up front, reading only).
+before touching anything (`check_output_folder` tells so up front, reading only).
 A run does not replace the folder the user works in: the current working folder and its
 parents are refused.
 """
@@ -99,7 +99,7 @@ def _name_max(folder: Path) -> int:
 def check_output_path(out_dir: Path | str) -> Path:
     """Check that ``out_dir`` can be an output folder, without writing anything.
 
-    What the folder holds is not looked at here (:func:`check_output_folder` does that).
+    What the folder holds is not looked at here (`check_output_folder` does that).
 
     Parameters
     ----------
@@ -180,7 +180,7 @@ def _holds_cwd(target: Path) -> bool:
 def check_output_folder(out_dir: Path | str, *, known: Collection[str] = ()) -> Path:
     """Check, reading only, that a run may replace what ``out_dir`` holds.
 
-    The rule of :func:`staged_output`'s swap, so that a run can stop in one line before a
+    The rule of `staged_output`'s swap, so that a run can stop in one line before a
     long analysis rather than after it: the folder is missing, empty, or an earlier run's
     (every entry a plain file listed in its ``summary.json`` or named in ``known``).
     Where a killed run left the folder moved aside, that folder is checked, since the
@@ -191,17 +191,17 @@ def check_output_folder(out_dir: Path | str, *, known: Collection[str] = ()) -> 
     out_dir
         The output folder as given (``--out``).
     known
-        As for :func:`staged_output`.
+        As for `staged_output`.
 
     Returns
     -------
     Path
-        The absolute folder that will be written (:func:`check_output_path`).
+        The absolute folder that will be written (`check_output_path`).
 
     Raises
     ------
     InvalidValueError
-        If :func:`check_output_path` refuses ``out_dir``, or it holds anything no run wrote.
+        If `check_output_path` refuses ``out_dir``, or it holds anything no run wrote.
     """
     out_dir = Path(out_dir)
     target = check_output_path(out_dir)
@@ -280,7 +280,7 @@ def _read_small(path: Path, limit: int) -> bytes | None:
 def _manifest(folder: Path) -> set[str] | None:
     """The names the run that wrote ``folder`` listed in its ``summary.json``, if any.
 
-    ``None`` when it is missing, not a plain file, larger than :data:`MANIFEST_MAX_BYTES`,
+    ``None`` when it is missing, not a plain file, larger than `MANIFEST_MAX_BYTES`,
     or not a JSON object whose ``"files"`` is a list of names.
     """
     data = _read_small(folder / MANIFEST, MANIFEST_MAX_BYTES)
@@ -571,8 +571,8 @@ def staged_output(
     Raises
     ------
     InvalidValueError
-        If ``out_dir`` cannot be an output folder (:func:`check_output_path`), holds
-        anything no run wrote (:func:`check_output_folder`), its lock file is not one
+        If ``out_dir`` cannot be an output folder (`check_output_path`), holds
+        anything no run wrote (`check_output_folder`), its lock file is not one
         rrp-pin can use (a link, someone else's, a file with content), or another run keeps
         writing into it for ``wait_s``.
     InterruptedAfterWriting

@@ -1,10 +1,10 @@
 """The lock beside an output folder: one run at a time writes into it, the others wait.
 
-The lock is :func:`fcntl.flock` on ``.rrp-<key>.lock`` beside the folder, always on a file
+The lock is `fcntl.flock` on ``.rrp-<key>.lock`` beside the folder, always on a file
 the run created (``O_EXCL``, never through a symbolic link): a lock file a killed run left
 is locked, then removed, and a new one made, so only a file this run created ever gets
 its process id. A second run waits (and says so once), up to a limit, then stops with one
-line. On systems without :mod:`fcntl` (Windows) there is no lock between runs.
+line. On systems without `fcntl` (Windows) there is no lock between runs.
 """
 
 from __future__ import annotations

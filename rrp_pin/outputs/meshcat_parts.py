@@ -1,6 +1,6 @@
 """Drawing parts of the meshcat scene: poses, materials, the masses to mark, the visualizer.
 
-Small helpers of :mod:`rrp_pin.outputs.scene`, kept apart so that the scene module holds
+Small helpers of `rrp_pin.outputs.scene`, kept apart so that the scene module holds
 only what the scene draws and how it moves.
 """
 

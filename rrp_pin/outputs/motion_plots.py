@@ -1,6 +1,6 @@
 """Figures of the motion: dynamic against holding efforts, speeds, force capability.
 
-In the report's units (:func:`rrp_pin.describe.effort_scale`); every series carries a
+In the report's units (`rrp_pin.describe.effort_scale`); every series carries a
 ``gid`` (``"dynamic/theta2"``, ``"speed/s3"``, ``"limit/s3"``) for the tests.
 """
 

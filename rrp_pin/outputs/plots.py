@@ -131,7 +131,7 @@ _Builder = Callable[[Figures], "Figure"]
 
 
 def _builders(analysis: Analysis, zero_tol: float) -> dict[str, _Builder]:
-    """How to draw each figure, in :data:`PLOT_FILES` order."""
+    """How to draw each figure, in `PLOT_FILES` order."""
     case = analysis.case
     everyone = list(range(len(analysis.joint_names)))
     loaded = [j for j in everyone if np.max(np.abs(analysis.gravity[:, j])) > zero_tol]
@@ -184,7 +184,7 @@ def _save(figure: Figure, path: Path) -> None:
 
 
 def save_figures(figures: dict[str, Figure], folder: Path) -> dict[str, Path]:
-    """Save each figure as PNG under its :data:`PLOT_FILES` name; return the paths."""
+    """Save each figure as PNG under its `PLOT_FILES` name; return the paths."""
     out = {}
     for key, figure in figures.items():
         out[key] = Path(folder) / PLOT_FILES[key]
@@ -193,11 +193,11 @@ def save_figures(figures: dict[str, Figure], folder: Path) -> dict[str, Path]:
 
 
 def write_figures(analysis: Analysis, folder: Path, *, zero_tol: float = 1e-12) -> dict[str, Path]:
-    """Draw and save the figures of :func:`make_figures` one by one; return the paths.
+    """Draw and save the figures of ``make_figures`` one by one; return the paths.
 
     The same files as ``save_figures(make_figures(analysis), folder)``, in about three
     quarters of the time: each figure reuses the axes of the last one saved with as many
-    rows (:class:`~rrp_pin.outputs.figure_parts.Figures`).
+    rows (`Figures`).
     """
     figures = Figures(reuse=True)
     out = {}

@@ -7,7 +7,7 @@ frame (x red, y green, z blue). A meshcat animation moves the arm, the markers a
 along the samples, and plays when the file is opened. The camera frames the whole move.
 
 meshcat makes the snapshot with its own server's code, run in this process without a
-server (:mod:`rrp_pin.outputs.meshcat_window`).
+server (`rrp_pin.outputs.meshcat_window`).
 """
 
 from __future__ import annotations
@@ -179,7 +179,7 @@ class RenderedScene:
     Attributes
     ----------
     html
-        The page (:func:`scene_html`).
+        The page ([`scene_html`][rrp_pin.scene_html]).
     notes
         One-line notes on what could not be drawn (missing meshes).
     polytope_newtons_per_metre
@@ -226,7 +226,7 @@ def make_scene(analysis: Analysis, arm: Arm | Robot | None = None) -> Scene:
     Parameters
     ----------
     analysis, arm
-        As for :func:`scene_html`.
+        As for [`scene_html`][rrp_pin.scene_html].
     """
     return Scene(scene_html(analysis, arm))
 
@@ -248,7 +248,7 @@ def scene_html(analysis: Analysis, arm: Arm | Robot | None = None) -> str:
     ----------
     analysis
         The analysed case: its samples drive the animation (at most
-        :data:`MAX_KEY_FRAMES` of them, evenly spread, for a long run).
+        `MAX_KEY_FRAMES` of them, evenly spread, for a long run).
     arm
         The arm or robot it was analysed with (its URDF gives the visual geometry);
         ``analysis.arm`` when omitted.
@@ -262,7 +262,7 @@ def scene_html(analysis: Analysis, arm: Arm | Robot | None = None) -> str:
 
 
 def render_scene(analysis: Analysis, arm: Arm | Robot | None = None) -> RenderedScene:
-    """:func:`scene_html`, and one-line notes on what could not be drawn (missing meshes).
+    """``scene_html``, and one-line notes on what could not be drawn (missing meshes).
 
     Raises
     ------

@@ -1,9 +1,9 @@
 """The force polytope in the 3D scene: translucent, at the tip, changing along the motion.
 
-Forces are drawn as lengths at a fixed scale (:attr:`CapabilityDrawing.metres_per_newton`,
+Forces are drawn as lengths at a fixed scale (`CapabilityDrawing.metres_per_newton`,
 chosen so that the largest polytope spans about 40 % of the scene); the report states it in
 N per m. meshcat animates transforms and properties, not shapes: one polytope is drawn for
-each of at most :data:`MAX_POLYTOPES` samples, each shown only from its sample's time to
+each of at most `MAX_POLYTOPES` samples, each shown only from its sample's time to
 the next one's, all moved with the tip.
 """
 
@@ -59,7 +59,7 @@ class CapabilityDrawing:
     def plan(cls, analysis: Analysis, frames: Sequence[int], size_m: float) -> CapabilityDrawing:
         """Pick the polytopes to draw, and their scale.
 
-        At most :data:`MAX_POLYTOPES` of the animation's ``frames`` (sample indices),
+        At most `MAX_POLYTOPES` of the animation's ``frames`` (sample indices),
         evenly spread; the largest drawn spans 40 % of the scene (``size_m`` [m]).
         """
         frames = list(frames)
@@ -79,7 +79,7 @@ class CapabilityDrawing:
         return 1.0 / self.metres_per_newton if self.metres_per_newton > 0 else float("inf")
 
     def draw(self, viewer: Any) -> None:
-        """Add one translucent mesh per drawn sample under :data:`CAPABILITY_NODE`."""
+        """Add one translucent mesh per drawn sample under `CAPABILITY_NODE`."""
         import meshcat.geometry as mg
 
         material = mg.MeshLambertMaterial(color=_COLOR, transparent=True, opacity=_OPACITY)

@@ -13,7 +13,7 @@ rest at each via point and its segments: end points, length and times),
 and ``"warnings"`` (every warning line, as printed after ``warning:``).
 
 A peak of an effort that is zero everywhere has ``"time_s": null``; numbers that are
-round-off of zero are 0 (:func:`rrp_pin.describe.round_off`).
+round-off of zero are 0 (`rrp_pin.describe.round_off`).
 """
 
 from __future__ import annotations
@@ -193,7 +193,7 @@ def quasi_static_data(analysis: Analysis) -> dict[str, object]:
 
 
 def motor_data(analysis: Analysis) -> dict[str, dict[str, float | None]]:
-    """Per joint what its motor must deliver (:class:`rrp_pin.design.motor_sizing.MotorSizing`).
+    """Per joint what its motor must deliver (``rrp_pin.design.motor_sizing.MotorSizing``).
 
     ``peak_speed`` [rad/s or m/s], ``speed_share`` of the URDF velocity limit (``null``
     without one), ``peak_effort`` and ``rms_effort`` [N·m or N], ``peak_power_w`` [W],
@@ -248,5 +248,5 @@ def task_data(task: Task) -> dict[str, object]:
 
 
 def summary_json(analysis: Analysis, files: Sequence[str]) -> str:
-    """The ``summary.json`` text: :func:`summary_data`, indented, floats in full precision."""
+    """The ``summary.json`` text: `summary_data`, indented, floats in full precision."""
     return json.dumps(summary_data(analysis, files), indent=2, allow_nan=False) + "\n"

@@ -1,6 +1,6 @@
 """The holding efforts derived in SymPy from an arm's URDF: gravity, tip force, tip moment.
 
-In the holding convention of :mod:`rrp_pin.model.statics`, with gravity along -z of
+In the holding convention of `rrp_pin.model.statics`, with gravity along -z of
 magnitude ``g``:
 
 * gravity: ``dV/dq`` with ``V = g * sum_i m_i z_i`` over every link's centre of mass;
@@ -10,8 +10,8 @@ magnitude ``g``:
   axis of each revolute joint on the way to the tip).
 
 A mimic joint enters as ``multiplier * q_leader + offset``, so the chain rule is SymPy's
-derivative; a locked joint enters as its held value. :func:`derive` returns the
-expressions as derived, without simplification (:mod:`.simplify` does that).
+derivative; a locked joint enters as its held value. `derive` returns the
+expressions as derived, without simplification (`simplify` does that).
 """
 
 from __future__ import annotations

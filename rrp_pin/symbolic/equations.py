@@ -1,8 +1,8 @@
-"""The holding efforts of an arm as exact symbolic expressions: :func:`equations`.
+"""The holding efforts of an arm as exact symbolic expressions: ``equations``.
 
 For the RRP arm the parameters stay symbols (``d1, s3_max, a2, m1, m2, m3`` and ``g``)
 and the six expressions are the report's eqs. 2.6-2.8 and 2.13-2.15; for a robot its
-numbers are read exactly and only ``g`` stays a symbol. Substituting :attr:`values`
+numbers are read exactly and only ``g`` stays a symbol. Substituting `values`
 leaves expressions in the joint symbols and the load symbols only.
 """
 
@@ -136,7 +136,7 @@ class Equations:
         return "\n".join(f"{lhs} = {rhs}" for lhs, rhs, _ in self.latex_lines())
 
     def numeric(self) -> NumericEquations:
-        """Fast numeric functions of these efforts with :attr:`values` substituted."""
+        """Fast numeric functions of these efforts with `values` substituted."""
         import sympy
 
         values = {sympy.Symbol(name): value for name, value in self.values.items()}
@@ -172,18 +172,19 @@ def equations(
     Parameters
     ----------
     arm
-        The RRP arm (:func:`rrp_pin.build_arm`; its parameters stay symbols) or a robot
-        (:func:`rrp_pin.load_robot`; its numbers are read exactly).
+        The RRP arm ([`rrp_pin.build_arm`][]; its parameters stay symbols) or a robot
+        ([`rrp_pin.load_robot`][]; its numbers are read exactly).
     moment
         Also derive the efforts against a tip moment, ``-J_w^T M``.
     simplify
         Bring each expression into a readable form, proven equal to the derived one.
     budget_s
         Time allowed for the simplification [s]; what is not done by then stays as
-        derived, and :attr:`Equations.notes` says so. ``None``: no limit.
+        derived, and [`Equations.notes`][rrp_pin.symbolic.equations.Equations.notes] says so.
+        ``None``: no limit.
     snap_tol_rad
         A URDF angle within this of a multiple of π/n is read as that multiple [rad],
-        listed in :attr:`Equations.snaps`; ``None`` reads every number as its decimal.
+        listed in `Equations.snaps`; ``None`` reads every number as its decimal.
 
     Raises
     ------

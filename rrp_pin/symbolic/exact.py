@@ -5,7 +5,7 @@ ghost terms of 1e-12 in a symbolic result; read as the rational 15707963/1000000
 exact but makes every expression several times larger. So a number that is an angle
 (an ``rpy`` entry, a locked joint's angle) within ``snap_tol_rad`` of a multiple k π/n
 with a small n is replaced by that multiple, and each replacement is kept as a
-:class:`Snap` and logged (logger ``rrp_pin.symbolic``). Any other number is read as the
+`Snap` and logged (logger ``rrp_pin.symbolic``). Any other number is read as the
 rational its decimal text states. Text that is not a number is read as an expression
 only in the symbols handed in (the xacro model rendered with symbols), never evaluated
 otherwise.
@@ -66,7 +66,7 @@ class ExactNumbers:
     symbols
         Names the text may use, for a URDF rendered with symbols; empty for a plain URDF.
     snap_tol_rad
-        An angle within this of k π/n (n in :data:`SNAP_DENOMINATORS`) is snapped to it
+        An angle within this of k π/n (n in `SNAP_DENOMINATORS`) is snapped to it
         [rad]; ``None`` reads every angle as its exact decimal.
     """
 

@@ -1,7 +1,7 @@
 """The one-line notes on a derivation: URDF angles snapped, expressions left unsimplified.
 
-Both the equations (:class:`~rrp_pin.symbolic.equations.Equations`) and their plain text
-(:class:`~rrp_pin.symbolic.text.EquationsText`) say them, in the same words.
+Both the equations ([`Equations`][rrp_pin.Equations]) and their plain text
+(`EquationsText`) say them, in the same words.
 """
 
 from __future__ import annotations

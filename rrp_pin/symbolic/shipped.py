@@ -2,11 +2,11 @@
 
 With its parameters as symbols (``d1, s3_max, a2, m1, m2, m3`` and ``g``), the RRP arm's
 equations are the same for every arm built from the xacro model: only the values in the
-symbol table differ. So their text (:class:`~rrp_pin.symbolic.text.EquationsText`, with
+symbol table differ. So their text (`EquationsText`, with
 and without the tip moment's part) is derived once, when the model or the derivation
 changes, and shipped as package data; a run reads it and puts in its arm's values,
 without SymPy. ``tests/symbolic/test_shipped.py`` derives it again and compares;
-``python tests/symbolic/test_shipped.py`` rewrites it (:func:`write_rrp_equations`).
+``python tests/symbolic/test_shipped.py`` rewrites it (`write_rrp_equations`).
 """
 
 from __future__ import annotations
@@ -51,7 +51,7 @@ def equations_text(arm: Arm | Robot, *, moment: bool = False) -> EquationsText:
     Parameters
     ----------
     arm
-        The RRP arm (:func:`rrp_pin.build_arm`) or a robot (:func:`rrp_pin.load_robot`).
+        The RRP arm ([`rrp_pin.build_arm`][]) or a robot ([`rrp_pin.load_robot`][]).
     moment
         With the efforts against a tip moment.
 
@@ -96,7 +96,7 @@ def rrp_equations_data() -> dict[bool, EquationsText]:
     Raises
     ------
     ModelBuildError
-        If the file is missing or is not what :func:`write_rrp_equations` writes.
+        If the file is missing or is not what `write_rrp_equations` writes.
     """
     source = resources.files("rrp_pin") / "data" / RRP_EQUATIONS_JSON
     try:

@@ -3,7 +3,7 @@
 A gravity effort is simplified with ``trigsimp`` and written as ``g`` times a sum over
 the masses; a force or moment effort as a sum over ``F_x, F_y, F_z`` (or ``M_*``) of
 simplified coefficients, as the report writes its eqs. 2.6-2.8. Each form is then proven
-equal to the derived expression (:func:`rrp_pin.symbolic.identity.is_identity`); a form
+equal to the derived expression (`rrp_pin.symbolic.identity.is_identity`); a form
 that cannot be proven is not used.
 
 SymPy cannot be interrupted, and a 7-joint arm takes minutes. So, with a budget, the

@@ -1,9 +1,9 @@
 """Derived equations as plain text: what a page shows, without SymPy, and as JSON.
 
-:class:`EquationsText` holds the LaTeX of every line, the symbol table, what was
+`EquationsText` holds the LaTeX of every line, the symbol table, what was
 simplified and snapped and, for the RRP arm, the residuals against the report. The
 outputs render it; the RRP arm's is shipped with the package
-(:mod:`rrp_pin.symbolic.shipped`), a robot's is made by :func:`derived_text`.
+(`rrp_pin.symbolic.shipped`), a robot's is made by `derived_text`.
 """
 
 from __future__ import annotations
@@ -73,12 +73,12 @@ class EquationsText:
         return asdict(self)
 
     def to_json(self) -> str:
-        """The text as JSON (:meth:`from_json` reads it back)."""
+        """The text as JSON (`from_json` reads it back)."""
         return json.dumps(self.to_data(), sort_keys=True)
 
     @classmethod
     def from_data(cls, data: Mapping[str, Any]) -> EquationsText:
-        """Read :meth:`to_data`'s output (as JSON gives it back).
+        """Read `to_data`'s output (as JSON gives it back).
 
         Raises
         ------
@@ -104,7 +104,7 @@ class EquationsText:
 
     @classmethod
     def from_json(cls, text: str) -> EquationsText:
-        """Read :meth:`to_json`'s output.
+        """Read `to_json`'s output.
 
         Raises
         ------
@@ -152,13 +152,13 @@ def text_of(eqs: Equations) -> EquationsText:
 
 
 def derived_text(arm: Arm | Robot, *, moment: bool = False) -> EquationsText:
-    """The text of ``arm``'s equations, derived now (:func:`rrp_pin.equations`) and checked.
+    """The text of ``arm``'s equations, derived now (``rrp_pin.equations``) and checked.
 
     Parameters
     ----------
     arm
-        A robot (:func:`rrp_pin.load_robot`) or the RRP arm (whose text is also shipped
-        with the package: :func:`rrp_pin.symbolic.shipped.rrp_equations_text`).
+        A robot ([`rrp_pin.load_robot`][]) or the RRP arm (whose text is also shipped
+        with the package: `rrp_pin.symbolic.shipped.rrp_equations_text`).
     moment
         Also derive the efforts against a tip moment.
 

@@ -1,7 +1,7 @@
 """A URDF's kinematic tree with exact numbers, and the link poses it gives, in SymPy.
 
-Each joint keeps its origin, unit axis and mimic rule exactly (:mod:`.exact`); each link
-its mass and centre of mass. :meth:`ExactTree.poses` walks the tree from its root and
+Each joint keeps its origin, unit axis and mimic rule exactly (`exact`); each link
+its mass and centre of mass. `ExactTree.poses` walks the tree from its root and
 returns every link's world pose for given joint values, which may be symbols,
 expressions (a mimic joint's ``multiplier * q + offset``) or numbers (a locked joint).
 The conventions are the URDF's, as Pinocchio reads them: ``rpy`` is roll about x, then

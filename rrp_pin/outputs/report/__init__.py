@@ -3,8 +3,8 @@
 Sections: the case, its segments, the sign convention, the equations (when derived), the
 peak efforts, the figures, the 3D still (here), the sizing, the samples in the layout of
 the seed's appendix A.1 and the comparison with the report, cell by cell, pointing to the
-seed errata (:mod:`~rrp_pin.outputs.report.tables`), and the dynamics and the force
-capability (:mod:`~rrp_pin.outputs.report.dynamics`).
+seed errata (`tables`), and the dynamics and the force
+capability (`dynamics`).
 """
 
 from __future__ import annotations
@@ -260,7 +260,7 @@ def report_markdown(
         The analysed case.
     files
         Where the linked files are, relative to the report; the defaults of
-        :class:`ReportFiles` when omitted.
+        `ReportFiles` when omitted.
     equations
         The text of the arm's derived equations (``text_of(rrp_pin.equations(arm))``),
         shown after the sign convention; none when omitted.

@@ -19,7 +19,7 @@ from rrp_pin.result import PARTS, Analysis
 __all__ = ["MAX_TABLE_ROWS", "data_section", "seed_section", "shown_rows", "sizing_section"]
 
 MAX_TABLE_ROWS = 200
-"""Longer runs show only their telling samples in ``report.md`` (:func:`shown_rows`)."""
+"""Longer runs show only their telling samples in ``report.md`` (`shown_rows`)."""
 
 _ERRATA_NAMES = {
     "E2": "the Fy term of τ2 with the wrong sign",
