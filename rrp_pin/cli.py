@@ -92,7 +92,7 @@ def _import_heavy_modules() -> None:
     import meshcat  # noqa: F401
     import pinocchio  # noqa: F401
 
-    from rrp_pin.outputs.meshcat_parts import meshcat_visualizer_class
+    from rrp_pin.outputs.scene import meshcat_visualizer_class
 
     meshcat_visualizer_class()
 

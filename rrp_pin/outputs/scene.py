@@ -6,6 +6,13 @@ path as a thin tube, the tip force as an arrow from the tip along the force, and
 frame (x red, y green, z blue). A meshcat animation moves the arm, the markers and the arrow
 along the samples, and plays when the file is opened. The camera frames the whole move.
 
+The force polytope rides the tip, translucent: forces are drawn as lengths at a fixed
+scale (`CapabilityDrawing.metres_per_newton`, chosen so that the largest polytope spans
+about 40 % of the scene; the report states it in N per m). meshcat animates transforms and
+properties, not shapes: one polytope is drawn for each of at most `MAX_POLYTOPES` samples,
+each shown only from its sample's time to the next one's, all moved with the tip. URDF
+names become node names of letters, digits and ``_ . -`` only (`node_names`).
+
 meshcat makes the snapshot with its own server's code, run in this process without a
 server (`rrp_pin.outputs.meshcat_window`).
 """
@@ -14,39 +21,236 @@ from __future__ import annotations
 
 import html
 import math
+import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from rrp_pin.design.polytope import ForcePolytope
 from rrp_pin.errors import RenderError
 from rrp_pin.model.arm import Arm
 from rrp_pin.model.robot import Robot
-from rrp_pin.outputs.meshcat_parts import (
-    link_masses,
-    material,
-    meshcat_visualizer_class,
-    node_names,
-    pose,
-    y_to,
-)
 from rrp_pin.outputs.meshcat_window import RecordingWindow
-from rrp_pin.outputs.scene_capability import CapabilityDrawing
 from rrp_pin.result import Analysis
+
+if TYPE_CHECKING:
+    import pinocchio
 
 __all__ = [
     "ANIMATION_FPS",
+    "CAPABILITY_NODE",
     "END_HOLD_S",
     "MAX_KEY_FRAMES",
+    "MAX_POLYTOPES",
     "ROOT_NODE",
+    "CapabilityDrawing",
     "RenderedScene",
     "Scene",
+    "link_masses",
     "make_scene",
+    "material",
+    "meshcat_visualizer_class",
+    "node_names",
+    "pose",
     "render_scene",
     "scene_html",
+    "y_to",
 ]
+
+Array = NDArray[np.float64]
+
+
+# --- Drawing parts: poses, materials, the masses to mark, safe node names, the visualizer --
+
+
+_NOT_IN_A_NODE = re.compile(r"[^A-Za-z0-9_.-]")
+
+
+def node_names(names: Sequence[str]) -> list[str]:
+    """Meshcat node names for URDF names: letters, digits, ``_ . -`` only, each unique.
+
+    meshcat's controls show a node's name as HTML, and ``/`` would nest it: every other
+    character becomes ``_``. Names made only of those characters stay as they are; a
+    changed name that another one has already gets ``_<k>`` after it.
+    """
+    taken = {name for name in names if _NOT_IN_A_NODE.search(name) is None and name}
+    out = []
+    for name in names:
+        if name in taken and _NOT_IN_A_NODE.search(name) is None:
+            out.append(name)
+            continue
+        node = _NOT_IN_A_NODE.sub("_", name) or "_"
+        unique, k = node, 1
+        while unique in taken:
+            unique, k = f"{node}_{k}", k + 1
+        taken.add(unique)
+        out.append(unique)
+    return out
+
+
+def y_to(direction: Array) -> Array:
+    """A rotation matrix taking meshcat's cylinder axis (+y) to ``direction``."""
+    import pinocchio as pin
+
+    unit = direction / np.linalg.norm(direction)
+    return pin.Quaternion.FromTwoVectors(np.array([0.0, 1.0, 0.0]), unit).toRotationMatrix()
+
+
+def pose(rotation: Array, translation: Array) -> Array:
+    """The 4x4 homogeneous transform of a rotation and a translation [m]."""
+    pose = np.eye(4)
+    pose[:3, :3] = rotation
+    pose[:3, 3] = translation
+    return pose
+
+
+def material(color: int, opacity: float = 1.0) -> Any:
+    """A meshcat Phong material of a 0xRRGGBB colour, translucent below opacity 1."""
+    import meshcat.geometry as mg
+
+    if opacity < 1.0:
+        return mg.MeshPhongMaterial(color=color, transparent=True, opacity=opacity)
+    return mg.MeshPhongMaterial(color=color)
+
+
+def link_masses(model: pinocchio.Model) -> list[tuple[int, str, float]]:
+    """``(joint index, link name, mass [kg])`` of every body with a mass."""
+    import pinocchio as pin
+
+    names: dict[int, str] = {}
+    for frame in model.frames:  # the first body on a joint is the link the joint moves
+        if frame.type == pin.FrameType.BODY and frame.parentJoint > 0:
+            names.setdefault(frame.parentJoint, frame.name)
+    return [
+        (j, names.get(j, model.names[j]), float(model.inertias[j].mass))
+        for j in range(1, model.njoints)
+        if model.inertias[j].mass > 0.0
+    ]
+
+
+def meshcat_visualizer_class() -> type:
+    """Pinocchio's ``MeshcatVisualizer``, imported without a wasted half second.
+
+    ``pinocchio.visualize`` also sets up its viser viewer, which imports trimesh (0.5 s
+    here) and then gives up when viser itself is missing. When viser is not installed,
+    trimesh is hidden for that one import (the viser viewer could not work either way)
+    and is importable again right after.
+    """
+    import importlib.util
+    import sys
+
+    if "pinocchio.visualize" in sys.modules or "trimesh" in sys.modules:
+        from pinocchio.visualize import MeshcatVisualizer
+
+        return MeshcatVisualizer
+    hide = importlib.util.find_spec("viser") is None
+    if hide:
+        sys.modules["trimesh"] = None  # type: ignore[assignment]  # import fails fast
+    try:
+        from pinocchio.visualize import MeshcatVisualizer
+    finally:
+        if hide:
+            del sys.modules["trimesh"]
+    return MeshcatVisualizer
+
+
+# --- The force polytope: translucent, at the tip, changing along the motion ---------------
+
+CAPABILITY_NODE = "capability"
+"""meshcat node of the polytopes: ``capability/<k>`` for the k-th drawn sample."""
+MAX_POLYTOPES = 40
+"""At most this many polytopes, evenly spread over the samples."""
+
+_COLOR = 0x2CA02C
+_OPACITY = 0.25
+
+
+def _triangles(faces: tuple[tuple[int, ...], ...]) -> Array:
+    """Each face as a fan of triangles from its first corner."""
+    return np.array([(f[0], f[i], f[i + 1]) for f in faces for i in range(1, len(f) - 1)])
+
+
+@dataclass(frozen=True)
+class CapabilityDrawing:
+    """Which samples get a polytope, and the scale they are drawn at.
+
+    Attributes
+    ----------
+    samples
+        Indices of the samples drawn (bounded polytopes only).
+    metres_per_newton
+        Drawing scale [m/N]: a force ``F`` at the tip is drawn as the point ``tip + s F``.
+    polytopes
+        The polytope of each drawn sample.
+    """
+
+    samples: tuple[int, ...]
+    metres_per_newton: float
+    polytopes: tuple[ForcePolytope, ...] = ()
+
+    @classmethod
+    def plan(cls, analysis: Analysis, frames: Sequence[int], size_m: float) -> CapabilityDrawing:
+        """Pick the polytopes to draw, and their scale.
+
+        At most `MAX_POLYTOPES` of the animation's ``frames`` (sample indices),
+        evenly spread; the largest drawn spans 40 % of the scene (``size_m`` [m]).
+        """
+        frames = list(frames)
+        spread = np.unique(
+            np.round(np.linspace(0, len(frames) - 1, min(len(frames), MAX_POLYTOPES)))
+        )
+        picked = [frames[int(i)] for i in spread.astype(int)]
+        polytopes = dict(zip(picked, analysis.polytopes_at(picked), strict=True))
+        samples = tuple(k for k in picked if polytopes[k].bounded)
+        largest = max((float(np.max(np.abs(polytopes[k].vertices))) for k in samples), default=0.0)
+        scale = 0.4 * size_m / largest if largest > 0 else 0.0
+        return cls(samples, scale, tuple(polytopes[k] for k in samples))
+
+    @property
+    def newtons_per_metre(self) -> float:
+        """The scale as the report states it [N per m of the drawing]."""
+        return 1.0 / self.metres_per_newton if self.metres_per_newton > 0 else float("inf")
+
+    def draw(self, viewer: Any) -> None:
+        """Add one translucent mesh per drawn sample under `CAPABILITY_NODE`."""
+        import meshcat.geometry as mg
+
+        material = mg.MeshLambertMaterial(color=_COLOR, transparent=True, opacity=_OPACITY)
+        for k, polytope in zip(self.samples, self.polytopes, strict=True):
+            mesh = mg.TriangularMeshGeometry(
+                self.metres_per_newton * polytope.vertices, _triangles(polytope.faces)
+            )
+            viewer[f"{CAPABILITY_NODE}/{k}"].set_object(mesh, material)
+            viewer[f"{CAPABILITY_NODE}/{k}"].set_property("visible", k == self.samples[0])
+
+    def place(self, viewer: Any, tip_m: Array) -> None:
+        """Move every polytope with the tip."""
+        if self.samples:
+            viewer[CAPABILITY_NODE].set_transform(pose(np.eye(3), tip_m))
+
+    def animate(self, frame: Any, sample: int, *, first: bool) -> None:
+        """In an animation frame at ``sample``: show its polytope and hide the one before.
+
+        On the ``first`` frame every other polytope gets a hidden key too (before its
+        first key a track holds that key's value).
+        """
+        if first:
+            for k in self.samples[1:]:
+                frame[f"{CAPABILITY_NODE}/{k}"].set_property("visible", "boolean", False)
+        if sample not in self.samples:
+            return
+        index = self.samples.index(sample)
+        frame[f"{CAPABILITY_NODE}/{sample}"].set_property("visible", "boolean", True)
+        if index > 0:
+            before = self.samples[index - 1]
+            frame[f"{CAPABILITY_NODE}/{before}"].set_property("visible", "boolean", False)
+
+
+# --- The scene ---------------------------------------------------------------------------
 
 ANIMATION_FPS = 30.0
 """Frame rate of the meshcat animation clip; sample times map to frames ``t * fps``."""
@@ -62,8 +266,6 @@ _PATH_COLOR = 0x7F3FBF
 _COM_COLOR = 0x222222
 _VIEW_FROM_WORLD = np.array([1.0, -1.5, 0.8])  # the camera looks at the arm from here
 _FIELD_OF_VIEW_DEG = 75.0  # meshcat's default camera
-
-Array = NDArray[np.float64]
 
 
 class _Scene:

@@ -11,7 +11,7 @@ import umsgpack
 
 import rrp_pin
 from rrp_pin._markdown import code, inert, name
-from rrp_pin.outputs.meshcat_parts import node_names
+from rrp_pin.outputs.scene import node_names
 
 HOSTILE_JOINTS = (
     '=HYPERLINK("http://evil.example/?leak","click")',

@@ -201,7 +201,7 @@ def test_a_long_run_is_animated_on_a_few_hundred_key_frames():
 
 
 def test_the_force_polytope_rides_the_tip_one_at_a_time(seed):
-    from rrp_pin.outputs.scene_capability import CapabilityDrawing
+    from rrp_pin.outputs.scene import CapabilityDrawing
 
     analysis, _, commands = seed
     objects = _objects(commands)
