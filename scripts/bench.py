@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))  # closed_form.py: the tests' oracle, the closed forms
 FORCE = np.array([15.0, -20.0, 15.0])
 GRAVITY = np.array([0.0, 0.0, -9.81])
 
@@ -62,8 +63,9 @@ def _per_sample_loop(arm, qs: np.ndarray) -> np.ndarray:
 
 def bench_statics(count: int) -> None:
     """Time the three ways to get gravity + tip-force efforts of ``count`` configurations."""
+    import closed_form  # the tests' oracle (tests/closed_form.py)
+
     import rrp_pin
-    from rrp_pin.model import closed_form
 
     arm = rrp_pin.build_arm()
     qs = _configurations(count)
@@ -157,9 +159,11 @@ def bench_dynamics(count: int) -> None:
 
 def bench_capacity(count: int = 1_000_000) -> None:
     """Time the exact force capabilities of ``count`` RRP poses (closed-form Jacobians)."""
+    import closed_form  # the tests' oracle (tests/closed_form.py)
+
     import rrp_pin
     from rrp_pin.design.capacity import capacity_along, capacity_every_direction
-    from rrp_pin.model import closed_form, kinematics
+    from rrp_pin.model import kinematics
 
     params = rrp_pin.ArmParams()
     qs = _configurations(count)

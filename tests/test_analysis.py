@@ -6,6 +6,7 @@ import dataclasses
 import re
 from pathlib import Path
 
+import closed_form
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -19,7 +20,7 @@ from independent import (
 )
 
 import rrp_pin
-from rrp_pin.model import closed_form, kinematics
+from rrp_pin.model import kinematics
 from rrp_pin.model.robot import RobotSpec
 from rrp_pin.outputs.seed_table import load_appendix
 

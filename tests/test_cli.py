@@ -19,11 +19,12 @@ import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import closed_form
 import numpy as np
 import pytest
 from independent import MIMIC, OUTPUT_FILES
 
-from rrp_pin.model import ArmParams, closed_form, kinematics
+from rrp_pin.model import ArmParams, kinematics
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "scripts" / "analyze.py"

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import re
 
+import closed_form
 import numpy as np
 import pytest
 
 import rrp_pin
 from rrp_pin.describe import case_line, peak_table
-from rrp_pin.model import closed_form, kinematics
+from rrp_pin.model import kinematics
 
 
 @pytest.fixture(scope="module")

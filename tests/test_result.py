@@ -6,12 +6,13 @@ import html.parser
 import sys
 from pathlib import Path
 
+import closed_form
 import numpy as np
 import pandas
 import pytest
 
 import rrp_pin
-from rrp_pin.model import closed_form, kinematics
+from rrp_pin.model import kinematics
 
 CONTRACT_COLUMNS = [
     "t_s",

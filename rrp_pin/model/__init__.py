@@ -1,11 +1,13 @@
 """The robot models: the RRP arm from its xacro model, any robot from a URDF, their statics.
 
-Modules: `params` (the arm's dimensions and masses),
-`xacro` (its URDF), `arm` (the arm in Pinocchio),
-`robot` and `robot_source` (other robots and where
-they come from), `kinematics`, `reach` and
-`closed_form` (the report's equations), `statics`
-(holding efforts of any Pinocchio model). Nothing here knows about paths or outputs.
+Modules: `params` (the arm's dimensions and masses), `xacro` (its URDF), `arm` (the arm in
+Pinocchio), `kinematics` and `reach` (its closed-form kinematics and where it reaches);
+`robot_spec`, `robot_source`, `robot_start`, `urdf_check`, `native_output` and `robot`
+(any other robot: what names it, where it comes from, its start, the checks on its URDF,
+Pinocchio's own output caught, the robot in Pinocchio), `visuals` (its meshes, confined),
+`coordinates` (joint values as Pinocchio's configurations); `statics`, `dynamics` and
+`_efforts` (holding and inertial efforts of any Pinocchio model, one call or a batch).
+Nothing here knows about paths or outputs.
 """
 
 from rrp_pin.model.arm import Arm, build_arm

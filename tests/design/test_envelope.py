@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
+import closed_form
 import numpy as np
 import pytest
 
 import rrp_pin
 from rrp_pin.design.envelope import envelope
-from rrp_pin.model import closed_form
 
 FORCE, GRAVITY = (15.0, -20.0, 15.0), (0.0, 0.0, -9.81)
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 
+import closed_form
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -21,7 +22,7 @@ from independent import (
 from independent import tip_position as urdf_tip
 
 import rrp_pin
-from rrp_pin.model import closed_form, kinematics
+from rrp_pin.model import kinematics
 
 GRAVITIES = [(0.0, 0.0, -9.81), (3.0, -4.0, -9.0), (0.0, 9.81, 0.0)]
 

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import closed_form
 import numpy as np
 import pytest
 from independent import random_configurations
 
-from rrp_pin.model import closed_form, statics
+from rrp_pin.model import statics
 from rrp_pin.model.robot import RobotSpec, load_robot
 
 

@@ -17,12 +17,13 @@ import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
+import closed_form
 import numpy as np
 import pytest
 from independent import gradient, jacobian, load_urdf, potential_energy, tip_position
 
 import rrp_pin
-from rrp_pin.model import closed_form, native_output
+from rrp_pin.model import native_output
 from rrp_pin.model.robot import RobotSpec, load_robot
 from rrp_pin.model.statics import BATCH_MIN
 

@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import closed_form
 import numpy as np
 from independent import gradient, random_configurations
 
-from rrp_pin.model import ArmParams, closed_form
+from rrp_pin.model import ArmParams
 
 G0 = 9.81  # magnitude of gravity [m/s^2]
 

@@ -1,4 +1,4 @@
-"""The report's quasi-static closed forms, with consistent signs, as an independent reference.
+"""The test oracle: the report's quasi-static closed forms, with consistent signs.
 
 These do not touch Pinocchio: they are what the tests (and the benchmark) hold the
 Pinocchio results against. Signs follow the holding convention: the effort the actuators
