@@ -22,7 +22,6 @@ FOUNDATION = (
 )
 ANALYSIS = (
     "rrp_pin.schema",
-    "rrp_pin._sample_motion",
     "rrp_pin.case",
     "rrp_pin.config",
     "rrp_pin.analysis",
@@ -241,3 +240,9 @@ def test_each_stage_of_several_modules_is_a_subpackage():
     for prefixes in subpackages:
         (prefix,) = prefixes
         assert (PACKAGE / prefix.split(".")[1] / "__init__.py").is_file(), prefix
+
+
+def test_every_module_the_stages_name_exists():
+    """A stage's list names modules of the package (a moved module leaves no stale name)."""
+    named = {prefix for _, prefixes in STAGES for prefix in prefixes}
+    assert named - set(_modules()) == set()
