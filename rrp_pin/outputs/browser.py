@@ -246,7 +246,8 @@ class StillJob:
     def _status(self, process: subprocess.Popen[bytes], timeout_s: float) -> str:
         """Chromium's exit status, as the ``sh`` reports it once Chromium has ended."""
         out = process.stdout
-        assert out is not None
+        if out is None:  # started with stdout=PIPE: never, but the type allows it
+            raise RenderError(f"{self.chromium} has no status pipe")
         if not select.select([out], [], [], timeout_s)[0]:
             raise RenderError(f"{self.chromium} took over {timeout_s:g} s")
         return out.readline().decode("ascii", "replace").strip() or "(killed)"
