@@ -21,15 +21,22 @@ def one_link(tmp_path) -> RobotSpec:
     return RobotSpec(urdf=str(urdf), tip_frame="tip", q_start=(0.3,))
 
 
-def _analysis(spec: RobotSpec, force=(0.0, 0.0, -10.0), **kwargs) -> rrp_pin.Analysis:
+def _analysis(
+    spec: RobotSpec, force=(0.0, 0.0, -10.0), moment=(0.0, 0.0, 0.0), **kwargs
+) -> rrp_pin.Analysis:
     """Samples of the one-link arm at angles from -1 to 1.2 rad.
 
     A single link cannot follow a straight line, so the samples are set by hand; sizing
-    needs only poses and efforts.
+    needs only poses and efforts (the tip load's part: ``-J^T F - J_w^T M``).
     """
     robot = load_robot(spec)
     case = rrp_pin.Case(
-        arm=spec, force_world=force, start_m=(0.5, 0.0, 0.0), end_m=(0.4, 0.0, 0.3), **kwargs
+        arm=spec,
+        force_world=tuple(force),
+        moment_world=tuple(moment),
+        start_m=(0.5, 0.0, 0.0),
+        end_m=(0.4, 0.0, 0.3),
+        **kwargs,
     )
     q = np.linspace(-1.0, 1.2, 12)[:, np.newaxis]
     return rrp_pin.Analysis(
@@ -42,7 +49,7 @@ def _analysis(spec: RobotSpec, force=(0.0, 0.0, -10.0), **kwargs) -> rrp_pin.Ana
         q=q,
         p_m=robot.fk(q),
         gravity=robot.gravity_torques(q, case.gravity_world),
-        force=robot.force_torques(q, force),
+        force=robot.force_torques(q, force) + robot.moment_torques(q, moment),
     )
 
 
@@ -105,28 +112,9 @@ def test_rrp_seed_payload_at_home_by_hand():
 
 def test_one_link_with_a_tip_moment_by_hand(one_link):
     """The moment is held like gravity: in the bias of the worst direction (issue 23)."""
-    robot = load_robot(one_link)
     moment, force = np.array([0.0, 3.0, 0.0]), np.array([0.0, 0.0, -10.0])
-    case = rrp_pin.Case(
-        arm=one_link,
-        force_world=tuple(force),
-        moment_world=tuple(moment),
-        start_m=(0.5, 0.0, 0.0),
-        end_m=(0.4, 0.0, 0.3),  # the samples are set by hand: only the case's loads count
-    )
-    q = np.linspace(-1.0, 1.2, 12)[:, np.newaxis]
-    analysis = rrp_pin.Analysis(
-        case=case,
-        arm=robot,
-        task=case.task(),
-        joint_names=robot.joint_names,
-        prismatic=robot.prismatic,
-        t_s=np.arange(12.0),
-        q=q,
-        p_m=robot.fk(q),
-        gravity=robot.gravity_torques(q, case.gravity_world),
-        force=robot.force_torques(q, force) + robot.moment_torques(q, moment),
-    )
+    analysis = _analysis(one_link, force=force, moment=moment)
+    q = analysis.q
     angle = q[:, 0]
     # The joint turns about -y: 3 N·m about +y pushes the angle down, the actuator holds +3.
     bias = MASS * G * 0.25 * np.cos(angle) + 3.0
