@@ -144,16 +144,24 @@ def test_the_capacity_columns_match_ray_casts_along_the_path(case, rng):
     u = analysis.capacity.direction
     for i in range(0, len(analysis.t_s), 4):
         jac, g = jacobians[i], analysis.gravity[i]
-        along = _bisect(jac, g, limits, u[None])[0]
-        assert table["capacity_along_force_N"][i] == pytest.approx(along, rel=1e-9, abs=1e-9)
-        for column, bias in (
-            ("capacity_min_N", g),
-            ("residual_capacity_min_N", g + analysis.inertial[i]),
-        ):
-            rays = _bisect(jac, bias, limits, directions)
-            exact = table[column][i]
-            assert np.min(rays) >= exact * (1 - 1e-9)
-            assert np.min(rays) <= exact * (1 + 2e-2)  # 4000 directions: within 2 %
+        _capacities_are_the_rays(
+            table, i, jac, g, analysis.inertial[i], limits, u, directions, 1e-9
+        )
+
+
+def _capacities_are_the_rays(table, i, jac, bias, inertial, limits, u, directions, tol):
+    """Row ``i``'s three capacities against ray casts from ``bias`` (and bias + inertial).
+
+    Along the force: the bisected ray to within ``tol``; in every direction: never above
+    the shortest of the 4000 rays and within 2 % of it.
+    """
+    along = _bisect(jac, bias, limits, u[None])[0]
+    assert table["capacity_along_force_N"][i] == pytest.approx(along, rel=tol, abs=tol)
+    for column, b in (("capacity_min_N", bias), ("residual_capacity_min_N", bias + inertial)):
+        rays = _bisect(jac, b, limits, directions)
+        exact = table[column][i]
+        assert np.min(rays) >= exact * (1 - tol)
+        assert np.min(rays) <= exact * (1 + 2e-2)  # 4000 directions: within 2 %
 
 
 def _moment_efforts(reference, q: np.ndarray, moment: np.ndarray, frame: str) -> np.ndarray:
@@ -209,16 +217,8 @@ def test_a_tip_moment_is_in_the_bias_of_every_capacity_and_bound(name, rng):
         np.testing.assert_allclose(analysis.bias[i], bias, atol=1e-6)
         # the moment is held: the table's totals are the bias less J^T F
         np.testing.assert_allclose(analysis.total[i], bias - jac.T @ force, atol=1e-6)
-        along = _bisect(jac, bias, limits, u[None])[0]
-        assert table["capacity_along_force_N"][i] == pytest.approx(along, rel=1e-6, abs=1e-6)
-        for column, b in (
-            ("capacity_min_N", bias),
-            ("residual_capacity_min_N", bias + analysis.inertial[i]),
-        ):
-            rays = _bisect(jac, b, limits, directions)
-            exact = table[column][i]
-            assert np.min(rays) >= exact * (1 - 1e-6)
-            assert np.min(rays) <= exact * (1 + 2e-2)  # 4000 directions: within 2 %
+        inertial = analysis.inertial[i]
+        _capacities_are_the_rays(table, i, jac, bias, inertial, limits, u, directions, 1e-6)
         without.append(_bisect(jac, analysis.gravity[i], limits, u[None])[0])
         # worst direction: the largest |b_j - J_j . F| over every F of the same size, by
         # brute force over the 4000 directions (never above the formula, within 1 %)
