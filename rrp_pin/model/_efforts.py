@@ -8,7 +8,7 @@ force go through Pinocchio's threaded batch RNEA
 (`rrp_pin.model.statics.BatchStatics`); fewer go through a plain loop, which is
 cheaper for them.
 
-Every method may be called from several threads at once on one robot: each call works on
+Every method may be called from several threads at once on one robot: each thread works on
 its own ``pinocchio.Data``, the model is never changed, and the batch evaluators (made once,
 under a lock) serialise their own pools.
 """
@@ -37,7 +37,8 @@ STANDARD_GRAVITY = (0.0, 0.0, -9.81)
 Array = NDArray[np.float64]
 
 _MAKING_BATCHES = threading.Lock()
-"""Held while a robot makes its batch evaluators, so that threads share one of each."""
+"""Held while a robot makes its batch evaluators or its per-thread data holder, so that
+threads share one of each."""
 
 
 class Efforts:
@@ -66,9 +67,20 @@ class Efforts:
                 self._batch_dynamics = dynamics.BatchDynamics(self.model)
             return self._batch_dynamics
 
-    def _new_data(self) -> pinocchio.Data:
-        """A ``pinocchio.Data`` of this call's own: a shared one would race between threads."""
-        return self.model.createData()
+    def _thread_data(self) -> pinocchio.Data:
+        """The calling thread's ``pinocchio.Data`` of the model (one shared would race).
+
+        Made once per thread and robot (making one costs about as much as the call that
+        uses it), then reused by that thread's calls, which never overlap.
+        """
+        local = self.__dict__.get("_thread_datas")
+        if local is None:
+            with _MAKING_BATCHES:
+                local = self.__dict__.setdefault("_thread_datas", threading.local())
+        data = getattr(local, "data", None)
+        if data is None:
+            data = local.data = self.model.createData()
+        return data
 
     def fk(self, q: ArrayLike) -> Array:
         """Tip position [m], world frame, computed by Pinocchio: ``(3,)`` or ``(N, 3)``.
@@ -79,7 +91,7 @@ class Efforts:
             Joint values [rad or m], shape ``(n,)`` or ``(N, n)``.
         """
         qs, single = self._configurations(q)
-        out = statics.frame_positions(self.model, self._new_data(), self._tip_id, qs)
+        out = statics.frame_positions(self.model, self._thread_data(), self._tip_id, qs)
         return restore_shape(out, single)
 
     def gravity_torques(self, q: ArrayLike, gravity: ArrayLike = STANDARD_GRAVITY) -> Array:
@@ -97,7 +109,7 @@ class Efforts:
         if len(qs) >= statics.BATCH_MIN:
             out = self._batch_statics().gravity_torques(qs, g)
         else:
-            out = statics.gravity_torques(self.model, self._new_data(), qs, g)
+            out = statics.gravity_torques(self.model, self._thread_data(), qs, g)
         return restore_shape(out, single)
 
     def force_torques(self, q: ArrayLike, force: ArrayLike) -> Array:
@@ -117,7 +129,7 @@ class Efforts:
             out = self._batch_statics().force_torques(qs, as_vector("force", force))
         else:
             each = np.broadcast_to(as_batch("force", force)[0], (len(qs), 3))
-            out = statics.force_torques(self.model, self._new_data(), self._tip_id, qs, each)
+            out = statics.force_torques(self.model, self._thread_data(), self._tip_id, qs, each)
         return restore_shape(out, single)
 
     def moment_torques(self, q: ArrayLike, moment: ArrayLike) -> Array:
@@ -138,7 +150,7 @@ class Efforts:
         qs, single = self._configurations(q)
         self._per_configuration("moment", moment, len(qs))
         each = np.broadcast_to(as_batch("moment", moment)[0], (len(qs), 3))
-        out = statics.moment_torques(self.model, self._new_data(), self._tip_id, qs, each)
+        out = statics.moment_torques(self.model, self._thread_data(), self._tip_id, qs, each)
         return restore_shape(out, single)
 
     def inertial_torques(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Array:
@@ -172,7 +184,7 @@ class Efforts:
         """
         qs, single = self._configurations(q)
         qds = as_batch("qd", qd, self.coordinates.size)[0]
-        out = dynamics.tip_drift(self.model, self._new_data(), self._tip_id, qs, qds)
+        out = dynamics.tip_drift(self.model, self._thread_data(), self._tip_id, qs, qds)
         return restore_shape(out, single)
 
     @staticmethod
@@ -199,5 +211,5 @@ class Efforts:
             Shape ``(3, n)`` or ``(N, 3, n)``: ``dp/dq`` [m/rad, m/m].
         """
         qs, single = self._configurations(q)
-        jacobians = statics.tip_jacobians(self.model, self._new_data(), self._tip_id, qs)
+        jacobians = statics.tip_jacobians(self.model, self._thread_data(), self._tip_id, qs)
         return jacobians[0] if single else jacobians
