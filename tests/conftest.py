@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import fcntl
 import io
+import json
 import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -96,27 +100,35 @@ def _command_run(out: Path, args: list[str]) -> None:
         pytest.fail(f"the run {args} failed with exit status {status}")
 
 
-def _session_run(tmp_path_factory: pytest.TempPathFactory, name: str, args: list[str]) -> Path:
-    """The output folder of the command line's run with ``args``, made once per session.
+def _made_once(tmp_path_factory: pytest.TempPathFactory, name: str, make) -> Path:
+    """A folder that ``make(folder)`` fills, made once per session; its path.
 
     Under pytest-xdist the workers of a session share the parent of their temp folders: the
-    first worker to ask makes the run there (under a lock; the others wait for it) and every
+    first worker to ask makes it there (under a lock; the others wait for it) and every
     worker reads that one. Tests only read these folders.
     """
     if not os.environ.get("PYTEST_XDIST_WORKER"):
-        out = tmp_path_factory.mktemp(name) / "out"
-        _command_run(out, args)
-        return out
+        folder = tmp_path_factory.mktemp(name)
+        make(folder)
+        return folder
     folder = tmp_path_factory.getbasetemp().parent / f"session-run-{name}"
     folder.mkdir(exist_ok=True)
-    out, done = folder / "out", folder / "done"
+    made, done = folder / "made", folder / "done"
     with (folder / "lock").open("w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         if not done.exists():
-            shutil.rmtree(out, ignore_errors=True)  # a failed run's, if any
-            _command_run(out, args)
+            shutil.rmtree(made, ignore_errors=True)  # a failed run's, if any
+            made.mkdir()
+            make(made)
             done.write_text("")
-    return out
+    return made
+
+
+def _session_run(tmp_path_factory: pytest.TempPathFactory, name: str, args: list[str]) -> Path:
+    """The output folder of the command line's run with ``args``, made once per session."""
+    return _made_once(tmp_path_factory, name, lambda folder: _command_run(folder / "out", args)) / (
+        "out"
+    )
 
 
 @pytest.fixture(scope="session")
@@ -135,6 +147,82 @@ def seed_out(tmp_path_factory: pytest.TempPathFactory) -> Path:
     Its standard output is in ``seed_out.parent / RUN_STDOUT``.
     """
     return _session_run(tmp_path_factory, "seed", ["--no-still"])
+
+
+@pytest.fixture(scope="session")
+def ur5_out(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The output folder of the command line's run of ``docs/examples/ur5.toml``.
+
+    Without the still and the figures; its standard output is in ``ur5_out.parent /
+    RUN_STDOUT``.
+    """
+    config = EXAMPLES / "ur5.toml"
+    return _session_run(tmp_path_factory, "ur5", ["--config", str(config), *NO_PICTURES])
+
+
+@pytest.fixture(scope="session")
+def panda_out(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The same for ``docs/examples/panda.toml`` (no still, no figures)."""
+    config = EXAMPLES / "panda.toml"
+    return _session_run(tmp_path_factory, "panda", ["--config", str(config), *NO_PICTURES])
+
+
+EXAMPLES = TASK_CONFIG.parent
+NO_PICTURES = ("--no-still", "--no-figures")
+SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "analyze.py"
+
+
+@dataclasses.dataclass(frozen=True)
+class ScriptRun:
+    """A run of ``python scripts/analyze.py --timings`` in a new process, as a user runs it.
+
+    The seed case with every output (the still by the Chromium it finds, the figures), in
+    its own working folder ``cwd`` (the output folder is ``cwd / "out"``) and with its own
+    empty temp folder ``tmp_dir`` (``TMPDIR``), where a dead run's work folder
+    ``stale`` was left before it started.
+    """
+
+    result: subprocess.CompletedProcess[str]
+    cwd: Path
+    tmp_dir: Path
+    stale: Path
+
+
+@pytest.fixture(scope="session")
+def script_run(tmp_path_factory: pytest.TempPathFactory, chromium: Path) -> ScriptRun:
+    """The one real run of the seed case, still and all, by the script in a new process.
+
+    Shared by the tests of its outputs and console (tests/test_cli.py) and of what it leaves
+    in the temp folder (tests/outputs/test_leftovers.py): under pytest-xdist the first
+    worker makes it (`_made_once`). Tests only read it.
+    """
+    from temp_folder import dead_pid
+
+    def make(folder: Path) -> None:
+        cwd, tmp_dir = folder / "work", folder / "tmp"
+        cwd.mkdir()
+        stale = tmp_dir / f"rrp-pin-{dead_pid()}-abcd1234"
+        (stale / "profile").mkdir(parents=True)
+        (stale / "profile" / "Local State").write_text("{}")
+        (folder / "stale").write_text(str(stale))
+        result = subprocess.run(
+            [sys.executable, str(SCRIPT), "--timings"],
+            cwd=cwd,
+            env={**os.environ, "TMPDIR": str(tmp_dir)},
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
+        (folder / "result.json").write_text(
+            json.dumps([result.returncode, result.stdout, result.stderr])
+        )
+
+    folder = _made_once(tmp_path_factory, "script", make)
+    status, stdout, stderr = json.loads((folder / "result.json").read_text())
+    result = subprocess.CompletedProcess([sys.executable, str(SCRIPT), "--timings"], status)
+    result.stdout, result.stderr = stdout, stderr
+    stale = Path((folder / "stale").read_text())
+    return ScriptRun(result, folder / "work", folder / "tmp", stale)
 
 
 @pytest.fixture(scope="session")

@@ -116,8 +116,13 @@ def assert_close_relative(actual: np.ndarray, expected: np.ndarray, rtol: float 
 OUTPUTS = list(OUTPUT_FILES)
 
 
-def test_seed_run_writes_the_contract_outputs_and_summary(tmp_path, chromium):
-    result = run_process("--timings", cwd=tmp_path)
+def test_seed_run_writes_the_contract_outputs_and_summary(script_run):
+    """``python scripts/analyze.py --timings`` in a new process (conftest's `script_run`).
+
+    The same run is checked for what it leaves in the temp folder in
+    tests/outputs/test_leftovers.py.
+    """
+    result = script_run.result
     assert result.returncode == 0, result.stderr
     (timings,) = result.stderr.splitlines()  # nothing else on stderr
     stages = re.findall(r"(\w+) [\d.]+ s", timings)
@@ -131,7 +136,8 @@ def test_seed_run_writes_the_contract_outputs_and_summary(tmp_path, chromium):
         "writing",
         "total",
     ]
-    out = tmp_path / "out"
+    out = script_run.cwd / "out"
+    assert sorted(p.name for p in script_run.cwd.iterdir()) == ["out"]
     assert sorted(p.name for p in out.iterdir()) == sorted(OUTPUTS)
     lines = result.stdout.splitlines()
     assert lines[0].startswith("RRP arm d1 = 125 mm, s3 in [0, 125] mm")

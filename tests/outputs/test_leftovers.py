@@ -179,16 +179,19 @@ def _during_the_still(tmp_dir: Path, run: subprocess.Popen[str]) -> None:
         time.sleep(0.01)
 
 
-def test_a_run_leaves_nothing_in_the_temp_folder_and_sweeps_dead_runs(tmp_path, chromium):
-    tmp_dir = tmp_path / "tmp"
-    stale = tmp_dir / f"rrp-pin-{dead_pid()}-abcd1234" / "profile"
-    stale.mkdir(parents=True)
-    (stale / "Local State").write_text("{}")
-    run = _start_run(tmp_dir, tmp_path / "out", chromium)
-    assert run.communicate(timeout=120)[1] == ""
-    assert run.returncode == 0
-    assert (tmp_path / "out" / "scene.png").exists()
-    assert list(tmp_dir.iterdir()) == []
+def test_a_run_leaves_nothing_in_the_temp_folder_and_sweeps_dead_runs(script_run):
+    """The seed run with the still and the figures, in a new process (conftest's `script_run`).
+
+    Its ``TMPDIR`` held a dead run's work folder (a profile in it) when it started; the same
+    run's outputs and console are checked in tests/test_cli.py.
+    """
+    assert script_run.stale.parent == script_run.tmp_dir  # swept: the folder is empty
+    result = script_run.result
+    assert result.returncode == 0, result.stderr
+    (timings,) = result.stderr.splitlines(keepends=True)  # nothing but --timings' line
+    assert timings.startswith("timings: ")
+    assert (script_run.cwd / "out" / "scene.png").exists()
+    assert list(script_run.tmp_dir.iterdir()) == []
 
 
 @pytest.mark.parametrize("how", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "kill -9"])
