@@ -114,6 +114,8 @@ def assert_close_relative(actual: np.ndarray, expected: np.ndarray, rtol: float 
 
 
 OUTPUTS = list(OUTPUT_FILES)
+RUN_STDOUT = "stdout.txt"
+"""Where conftest's session runs keep their standard output: beside their output folder."""
 
 
 def test_seed_run_writes_the_contract_outputs_and_summary(script_run):
@@ -498,12 +500,16 @@ def test_out_under_a_file_is_bad_input(tmp_path):
 
 
 @pytest.mark.parametrize("robot", ["ur5", "panda"])
-def test_example_robot_configs_run_with_columns_named_after_the_joints(tmp_path, robot):
+def test_example_robot_configs_run_with_columns_named_after_the_joints(request, robot):
+    """``--config docs/examples/<robot>.toml --no-still --no-figures``: conftest's session run.
+
+    The same run that tests/test_recorded_outputs.py compares with its recording.
+    """
     config = ROOT / "docs" / "examples" / f"{robot}.toml"
-    result = run("--config", str(config), "--no-still", "--no-figures", cwd=tmp_path)
-    assert result.returncode == 0, result.stderr
-    assert result.stdout.startswith(f"robot {robot}, tip frame ")
-    table = read_csv(tmp_path / "out" / "reactions.csv")
+    out = request.getfixturevalue(f"{robot}_out")  # the run exited 0, or the fixture failed
+    stdout = (out.parent / RUN_STDOUT).read_text(encoding="utf-8")
+    assert stdout.startswith(f"robot {robot}, tip frame ")
+    table = read_csv(out / "reactions.csv")
     joints = {
         "ur5": ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint"],
         "panda": [f"panda_joint{k}" for k in range(1, 8)],
@@ -519,19 +525,19 @@ def test_example_robot_configs_run_with_columns_named_after_the_joints(tmp_path,
         table[f"gravity_{joints[1]}_Nm"] + table[f"force_{joints[1]}_Nm"],
         rtol=1e-12,
     )
-    report = (tmp_path / "out" / "report.md").read_text()
+    report = (out / "report.md").read_text()
     assert f"# Quasi-static holding efforts of the robot {robot}" in report
     assert "## Actuator sizing" in report
     # Robot-neutral outputs: the URDF under the robot's own name, no seed-only sections.
     urdf_name = ET.fromstring(_example_urdf(config).read_text()).get("name")
-    assert (tmp_path / "out" / f"{urdf_name}.urdf").read_text() == _example_urdf(config).read_text()
-    assert not (tmp_path / "out" / "rrp.urdf").exists()
+    assert (out / f"{urdf_name}.urdf").read_text() == _example_urdf(config).read_text()
+    assert not (out / "rrp.urdf").exists()
     assert f"from the URDF `{urdf_name}.urdf`" in report
     assert "appendix" not in report.lower()
     assert "## Comparison with the report" not in report
     assert "## Data\n" in report
     assert "## Equations" not in report  # robots: only with --equations
-    assert not (tmp_path / "out" / "equations.md").exists()
+    assert not (out / "equations.md").exists()
 
 
 def _example_urdf(config: Path) -> Path:

@@ -48,7 +48,8 @@ def _run(config: Path | None, out: Path, *, figures: bool = True) -> str:
     """The command line in this process, without the still; its standard output.
 
     The cases that only this file runs are also run without the figures (PNGs are not
-    recorded); the seed and task runs, shared with other tests (`SESSION_RUNS`), draw them.
+    recorded); the seed and task runs, shared with other tests (`SESSION_RUNS`), draw them,
+    the robots' (shared too) do not.
     """
     from rrp_pin import cli
 
@@ -129,8 +130,9 @@ def _is_number(cell: str) -> bool:
     return True
 
 
-SESSION_RUNS = {"seed": "seed_out", "task": "task_out"}
-"""Cases whose run (the same options: ``--no-still``) conftest's session fixtures make."""
+SESSION_RUNS = {"seed": "seed_out", "task": "task_out", "ur5": "ur5_out", "panda": "panda_out"}
+"""Cases whose run conftest's session fixtures make (the same options: ``--no-still``; the
+robots' ``--no-figures`` too)."""
 SESSION_STDOUT = "stdout.txt"
 """Where those fixtures keep the run's standard output: beside its output folder."""
 
@@ -187,7 +189,7 @@ def _record() -> None:
 
     for name, config in CASES.items():
         with tempfile.TemporaryDirectory() as work:
-            files = _outputs(config, Path(work) / "out", figures=name in SESSION_RUNS)
+            files = _outputs(config, Path(work) / "out", figures=name in ("seed", "task"))
         folder = RECORDED / name
         shutil.rmtree(folder, ignore_errors=True)
         folder.mkdir(parents=True)
