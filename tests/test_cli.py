@@ -618,30 +618,36 @@ def test_equations_flag_writes_the_page_for_a_robot_and_says_what_it_snapped(tmp
     assert "equations.md" in summary["files"]
 
 
-def test_bench_script_prints_its_ratios(tmp_path):
-    result = subprocess.run(
+def test_bench_script_prints_its_ratios(tmp_path, monkeypatch, capsys):
+    """``scripts/bench.py`` run as ``__main__`` in this process.
+
+    Its own runs of analyze.py and of the bare imports are new processes still; what is
+    saved is a new interpreter's start and imports.
+    """
+    import runpy
+
+    bench = ROOT / "scripts" / "bench.py"
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))  # the script puts tests/ first
+    monkeypatch.setattr(
+        sys,
+        "argv",
         [
-            sys.executable,
-            str(ROOT / "scripts" / "bench.py"),
+            str(bench),
             *["--configs", "3000", "--runs", "1", "--warm-ups", "0", "--poses", "3000"],
             *["--no-robot", "--no-still", "--no-figures", "--no-pycapacity"],
         ],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=300,
     )
-    assert result.returncode == 0, result.stderr
-    assert re.search(r"ratios: loop/batch = [\d.]+x, batch/closed = [\d.]+x", result.stdout)
-    assert re.search(r"largest difference \d\.\de-1[2-9]", result.stdout)
-    assert "largest stage: " in result.stdout
-    assert re.search(r"ratio analyze/bare = [\d.]+x", result.stdout)
-    assert re.search(r"CPU of the machine in the median run: [\d.]+ s on \d+ cores", result.stdout)
-    assert re.search(r"ratio loop/batch = [\d.]+x; largest difference", result.stdout)
-    assert re.search(r"force capability of 3000 random poses", result.stdout)
-    assert re.search(
-        r"ratio batch/lambdified = [\d.]+x; largest difference \d\.\de-1[2-9]", result.stdout
-    )
+    runpy.run_path(str(bench), run_name="__main__")
+    stdout = capsys.readouterr().out  # a failure raised out of run_path
+    assert re.search(r"ratios: loop/batch = [\d.]+x, batch/closed = [\d.]+x", stdout)
+    assert re.search(r"largest difference \d\.\de-1[2-9]", stdout)
+    assert "largest stage: " in stdout
+    assert re.search(r"ratio analyze/bare = [\d.]+x", stdout)
+    assert re.search(r"CPU of the machine in the median run: [\d.]+ s on \d+ cores", stdout)
+    assert re.search(r"ratio loop/batch = [\d.]+x; largest difference", stdout)
+    assert re.search(r"force capability of 3000 random poses", stdout)
+    assert re.search(r"ratio batch/lambdified = [\d.]+x; largest difference \d\.\de-1[2-9]", stdout)
 
 
 FINGER = """  <link name="finger"><inertial><mass value="0.5"/>
