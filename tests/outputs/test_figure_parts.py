@@ -5,6 +5,7 @@ from __future__ import annotations
 import io
 
 import pytest
+from PIL import Image
 
 import rrp_pin
 from rrp_pin.outputs.figure_parts import Figures
@@ -30,17 +31,38 @@ def seed_figures(seed_analysis: rrp_pin.Analysis) -> dict:
     return make_figures(seed_analysis)
 
 
+@pytest.fixture(scope="module")
+def seed_saved(seed_figures: dict, tmp_path_factory: pytest.TempPathFactory) -> dict:
+    """``save_figures`` of the new seed figures (its paths by key), for the two tests below."""
+    return save_figures(seed_figures, tmp_path_factory.mktemp("seed-figures"))
+
+
+def test_saved_files_are_pngs_of_the_figure_size(seed_figures, seed_saved):
+    figures, paths = seed_figures, seed_saved
+    assert {key: path.name for key, path in paths.items()} == PLOT_FILES
+    for key, path in paths.items():
+        with Image.open(path) as image:
+            assert image.format == "PNG"
+            width, height = figures[key].get_size_inches() * figures[key].dpi
+            assert image.size == (round(width), round(height))
+
+
 @pytest.mark.parametrize(
     ("name", "out"),
     [("seed_analysis", "seed_out"), ("task_analysis", "task_out"), ("no_force", "")],
 )
 def test_written_figures_are_the_bytes_of_new_figures_saved(name, out, request, tmp_path):
-    """The command line's runs (``seed_out``, ``task_out``) wrote theirs with write_figures."""
+    """The command line's runs (``seed_out``, ``task_out``) wrote theirs with write_figures.
+
+    The seed's new figures are those `test_saved_files_are_pngs_of_the_figure_size` checks.
+    """
     analysis = request.getfixturevalue(name)
-    new = tmp_path / "new"
-    new.mkdir()
-    figures = request.getfixturevalue("seed_figures") if name == "seed_analysis" else None
-    save_figures(figures or make_figures(analysis), new)
+    if name == "seed_analysis":
+        (new,) = {path.parent for path in request.getfixturevalue("seed_saved").values()}
+    else:
+        new = tmp_path / "new"
+        new.mkdir()
+        save_figures(make_figures(analysis), new)
     if out:
         reused = request.getfixturevalue(out)
     else:

@@ -8,10 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 from independent import task_reference
-from PIL import Image
 
 import rrp_pin
-from rrp_pin.outputs.plots import PLOT_FILES, make_figures, save_figures
+from rrp_pin.outputs.plots import make_figures
 from rrp_pin.outputs.reactions_csv import write_reactions_csv
 from rrp_pin.outputs.seed_table import load_appendix
 
@@ -152,17 +151,6 @@ def test_switch_times_are_marked_on_every_axis(
     assert triangle.is_triangular
     for figure in sideways_figures.values():
         assert _switch_lines(figure.axes[-1]) == pytest.approx([triangle.t1_s])
-
-
-def test_saved_files_are_pngs_of_the_figure_size(seed_figures, tmp_path):
-    figures = seed_figures
-    paths = save_figures(figures, tmp_path)
-    assert {key: path.name for key, path in paths.items()} == PLOT_FILES
-    for key, path in paths.items():
-        with Image.open(path) as image:
-            assert image.format == "PNG"
-            width, height = figures[key].get_size_inches() * figures[key].dpi
-            assert image.size == (round(width), round(height))
 
 
 def test_seed_figures_show_the_reports_values_in_the_holding_sign(seed_figures):
