@@ -230,14 +230,20 @@ def test_make_docs_fails_on_a_broken_link_or_cross_reference(tmp_path):
         encoding="utf-8",
     )
     assert _mkdocs_build(config, tmp_path / "ok").returncode == 0
-    for broken, message in [
-        ("[no such thing][tiny.NoSuchThing]", "Could not find cross-reference target"),
-        ("[no such page](nope.md)", "nope.md"),
-    ]:
-        (docs / "index.md").write_text(broken + "\n", encoding="utf-8")
-        build = _mkdocs_build(config, tmp_path / "broken")
-        assert build.returncode != 0, broken
-        assert message in build.stderr, build.stderr
+    # Both slips in one build: strict mode counts the warnings and fails at the end, so each
+    # one's own warning line shows that it alone would fail the build.
+    broken = {
+        "[no such thing][tiny.NoSuchThing]": "Could not find cross-reference target",
+        "[no such page](nope.md)": "nope.md",
+    }
+    (docs / "index.md").write_text("\n\n".join(broken) + "\n", encoding="utf-8")
+    build = _mkdocs_build(config, tmp_path / "broken")
+    assert build.returncode != 0, build.stderr
+    warnings = [line for line in build.stderr.splitlines() if line.startswith("WARNING")]
+    assert len(warnings) == len(broken), build.stderr
+    for slip, message in broken.items():
+        assert sum(message in line for line in warnings) == 1, (slip, build.stderr)
+    assert "Aborted with 2 warnings in strict mode!" in build.stdout + build.stderr, build.stdout
 
 
 class _Refs(HTMLParser):
