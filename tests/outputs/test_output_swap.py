@@ -337,7 +337,13 @@ def _without_root_powers() -> None:
                 raise OSError(ctypes.get_errno(), "cannot drop a capability")
 
 
-def test_bad_output_folders_exit_2_with_one_line_before_anything_runs(tmp_path):
+def test_bad_output_folders_exit_2_with_one_line_before_anything_runs(tmp_path, capfd):
+    """Each bad ``--out``: one line on stderr, exit status 2, nothing made.
+
+    The folders that are not writable by ``python -m rrp_pin`` in a new process without
+    root's powers (which would write there); the bad names and links in this process, with
+    what reaches its file descriptors 1 and 2 captured as a new process's pipes would be.
+    """
     (tmp_path / "loop").symlink_to("loop")
     (tmp_path / "dangling").symlink_to("nowhere")
     (tmp_path / "locked").mkdir(mode=0o555)
@@ -351,15 +357,24 @@ def test_bad_output_folders_exit_2_with_one_line_before_anything_runs(tmp_path):
         "locked/out": f"{tmp_path / 'locked'} is not writable",
         "read-only": f"{tmp_path / 'read-only'} is not writable",
     }
+    in_a_new_process = {"locked/out", "read-only"}
     for out, reason in cases.items():
-        run = subprocess.run(
-            [sys.executable, "-m", "rrp_pin", "--out", out, "--no-still"],
-            cwd=tmp_path,
-            capture_output=True,
-            text=True,
-            preexec_fn=_without_root_powers,
-            timeout=120,
-        )
+        if out in in_a_new_process:
+            run = subprocess.run(
+                [sys.executable, "-m", "rrp_pin", "--out", out, "--no-still"],
+                cwd=tmp_path,
+                capture_output=True,
+                text=True,
+                preexec_fn=_without_root_powers,
+                timeout=120,
+            )
+        else:
+            capfd.readouterr()  # what came before is not this run's
+            with contextlib.chdir(tmp_path):
+                status = cli.main(["--out", out, "--no-still"], prog="python -m rrp_pin")
+            ctypes.CDLL(None).fflush(None)  # C stdio buffers, as a process's exit flushes them
+            captured = capfd.readouterr()
+            run = subprocess.CompletedProcess(out, status, captured.out, captured.err)
         assert (run.returncode, run.stdout) == (2, ""), out
         assert run.stderr.startswith(f"error: --out = {repr(out)[:40]}"), out
         assert run.stderr.endswith(f": {writable} ({reason})\n"), out
