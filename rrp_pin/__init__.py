@@ -3,8 +3,10 @@
 The workflow: [`analyze`][rrp_pin.analyze] takes a [`Case`][rrp_pin.Case] (the seed's by
 default, or a config file's, [`load_config`][rrp_pin.load_config]) and returns an
 [`Analysis`][rrp_pin.Analysis] of the holding efforts, the dynamics and the metrics on
-them (sizing, force capability, motors) sample by sample along the path;
-``Analysis.to_dataframe()`` gives its table. Then [`make_figures`][rrp_pin.make_figures]
+them (sizing, force capability, motors) sample by sample along the motion: a line, a
+joint move or a trajectory file's rows; [`analyze_trajectory`][rrp_pin.analyze_trajectory]
+takes a trajectory as arrays. ``Analysis.to_dataframe()`` gives its table. Then
+[`make_figures`][rrp_pin.make_figures]
 plots it, [`make_scene`][rrp_pin.make_scene] draws it in 3D (meshcat),
 [`report_markdown`][rrp_pin.report_markdown] writes it up, and
 [`write_artifacts`][rrp_pin.write_artifacts] writes every output file. Every arm is a
@@ -15,7 +17,7 @@ maps the RRP arm's efforts over its workspace; [`equations`][rrp_pin.equations] 
 robot's holding efforts symbolically (SymPy) from its URDF.
 
 The package runs in stages, one subpackage each, and imports run one way, from the later
-stage to the earlier: `rrp_pin.motion` (how the tip moves) <- `rrp_pin.robot` (any URDF
+stage to the earlier: `rrp_pin.motion` (how the tip or the joints move) <- `rrp_pin.robot` (any URDF
 robot, its efforts, the closed-form interface) <- `rrp_pin.symbolic` (its equations) <-
 `rrp_pin.rrp` (the RRP arm and its closed forms) <- `rrp_pin.config` (the case) <-
 `rrp_pin.analysis` (analyze, the Analysis and its metrics) <- `rrp_pin.outputs` <- the
@@ -24,7 +26,7 @@ Importing the package imports its modules and NumPy; Pinocchio, xacro, matplotli
 meshcat, SymPy, SciPy and pandas are imported by the functions that need them.
 """
 
-from rrp_pin.analysis.analyze import analyze
+from rrp_pin.analysis.analyze import analyze, analyze_trajectory
 from rrp_pin.analysis.capacity import Capacity
 from rrp_pin.analysis.envelope import Envelope, envelope
 from rrp_pin.analysis.motor_sizing import MotorSizing
@@ -47,7 +49,14 @@ from rrp_pin.errors import (
     TrackingError,
     UnreachableError,
 )
-from rrp_pin.motion import Segment, StraightPath, Task, TrapezoidalProfile
+from rrp_pin.motion import (
+    JointMove,
+    Segment,
+    StraightPath,
+    Task,
+    Trajectory,
+    TrapezoidalProfile,
+)
 from rrp_pin.outputs import (
     Scene,
     Written,
@@ -73,6 +82,7 @@ __all__ = [
     "Equations",
     "ForcePolytope",
     "InvalidValueError",
+    "JointMove",
     "MissingExtraError",
     "ModelBuildError",
     "ModelLimitError",
@@ -90,10 +100,12 @@ __all__ = [
     "StraightPath",
     "Task",
     "TrackingError",
+    "Trajectory",
     "TrapezoidalProfile",
     "UnreachableError",
     "Written",
     "analyze",
+    "analyze_trajectory",
     "build_arm",
     "envelope",
     "equations",

@@ -1,33 +1,41 @@
-"""Holding efforts sample by sample along the task: the main workflow.
+"""Holding efforts sample by sample along the motion: the main workflow.
 
-[`analyze`][rrp_pin.analyze] samples the task (one straight move, or several through via points,
-each with its own time-optimal profile), places the tip on it, solves the joints the way
-the robot's closed form says (`rrp_pin.robot.closed_form`: damped least squares for a
-URDF robot, the closed-form inverse kinematics for the RRP arm) and asks Pinocchio for the
-gravity and tip-load parts of the holding efforts (see `rrp_pin.robot.statics` for the
-convention).
+[`analyze`][rrp_pin.analyze] samples the case's motion. Along a line (one straight move, or
+several through via points, each with its own time-optimal profile) it places the tip on
+it and solves the joints the way the robot's closed form says
+(`rrp_pin.robot.closed_form`: damped least squares for a URDF robot, the closed-form
+inverse kinematics for the RRP arm); a joint move or a trajectory gives the joints
+themselves, and the tip is where they put it. Pinocchio then gives the gravity and
+tip-load parts of the holding efforts (see `rrp_pin.robot.statics` for the convention).
+[`analyze_trajectory`][rrp_pin.analyze_trajectory] does the same for a trajectory given as
+arrays.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import os
 from collections.abc import Callable
 from numbers import Real
 from pathlib import Path
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
+from rrp_pin.analysis.limit_warnings import position_warnings
 from rrp_pin.analysis.result import Analysis
+from rrp_pin.analysis.route import JointRoute, Route, TipRoute
 from rrp_pin.config.case import Case
 from rrp_pin.config.parse import load_config
+from rrp_pin.config.trajectory_file import read_trajectory
 from rrp_pin.errors import InvalidValueError
-from rrp_pin.motion.task import Task
+from rrp_pin.motion.motion import JointMotion
+from rrp_pin.motion.trajectory import Trajectory
 from rrp_pin.robot.robot import Robot
 
-__all__ = ["analyze", "fine_grid"]
+__all__ = ["analyze", "analyze_trajectory"]
+
+_TRAJECTORY_SPEED_FIX = "slow the trajectory down, or check the limit"
 
 Array = NDArray[np.float64]
 
@@ -102,6 +110,17 @@ def analyze(
             "arm", arm.payload, f"a robot without a payload, or holding {case.payload}"
         )
     robot = arm.with_payload(case.payload)  # the payload is part of the arm
+    if case.kind == "joint":
+        limits = np.asarray(robot.model.velocityLimit, dtype=float)
+        move = case.joint_move(robot.q_start, limits, robot.joint_names)
+        return _joint_samples(case, robot, JointRoute(move))
+    if case.kind == "trajectory":
+        if case.trajectory_file is None:
+            raise InvalidValueError(
+                "[trajectory] file", None, "a CSV file (or rrp_pin.analyze_trajectory)"
+            )
+        trajectory = read_trajectory(case.trajectory_file, robot.joint_names, robot.prismatic)
+        return _trajectory_samples(case, robot, trajectory)
     known_home = case.arm.home_tip is not None  # exact, where fk would round it
     task = case.task(home_tip_m=None if known_home else robot.fk(robot.q_start))
     form = robot.closed_form
@@ -113,53 +132,109 @@ def analyze(
         p = task.point(t)  # on the segments check_task has cleared
         return form.joints(robot, p, t, rotation), p
 
-    return _samples(case, robot, task, joints, warnings, held)
+    return _samples(case, robot, TipRoute(task), joints, warnings, held)
 
 
-def fine_grid(task: Task, *, per_phase: int = 33, side_s: float = 1e-6) -> tuple[Array, Array]:
-    """Times [s] that resolve the motion, and quadrature weights [s] for time integrals.
+def analyze_trajectory(
+    robot: Robot,
+    t: ArrayLike,
+    q: ArrayLike,
+    qd: ArrayLike | None = None,
+    qdd: ArrayLike | None = None,
+    load: Case | None = None,
+) -> Analysis:
+    """Compute the holding and dynamic efforts along a trajectory given as arrays.
 
-    Each acceleration, cruise and deceleration phase of every segment gets ``per_phase``
-    (odd) evenly spaced times from ``side_s`` after its start to ``side_s`` before its
-    end, so both sides of each jump of the acceleration are there, with Simpson's
-    weights (the motion is smooth inside a phase); each rest gets two times; the short
-    gaps between them, and 0 and T, get the trapezoid rule. ``sum(w * f(t))`` is then
-    ``∫ f dt`` over the motion.
+    What a config's ``[trajectory] file`` does, from a notebook: the rows are the
+    samples; missing rates come from cubic splines through them
+    ([`Trajectory`][rrp_pin.motion.trajectory.Trajectory]).
+
+    Parameters
+    ----------
+    robot
+        The robot ([`rrp_pin.build_arm`][], [`rrp_pin.load_robot`][]); a payload comes
+        with ``load``.
+    t
+        Sample times [s], strictly increasing, shape ``(N,)``.
+    q
+        Joint values [rad or m], shape ``(N, n)``, columns in ``robot.joint_names``' order.
+    qd, qdd
+        Joint velocities and accelerations, shape ``(N, n)``, or ``None``: from splines.
+    load
+        The loads and limits (force, moment, gravity, payload, effort limits) as a
+        [`Case`][rrp_pin.Case] for ``robot``'s description with ``kind = "trajectory"``;
+        ``None``: gravity alone, ``(0, 0, -9.81)`` m/s^2, and the URDF's limits.
+
+    Returns
+    -------
+    Analysis
+        The samples and efforts, as [`analyze`][rrp_pin.analyze] gives them.
+
+    Raises
+    ------
+    InvalidValueError
+        If ``robot`` is not a Robot, ``load`` is not a trajectory's case for it, or the
+        arrays are not a trajectory of its joints (named ``t_s``, ``q``, ``qd``,
+        ``qdd``).
     """
-    count = per_phase + 1 - per_phase % 2
-    simpson = np.ones(count)
-    simpson[1:-1:2], simpson[2:-1:2] = 4.0, 2.0
-    pieces: list[tuple[Array, Array]] = []
-    for k, segment in enumerate(task.segments):
-        for start, end in itertools.pairwise(segment.switch_times_s):
-            if end - start > 2 * side_s:
-                t = np.linspace(start + side_s, end - side_s, count)
-                pieces.append((t, simpson * (t[1] - t[0]) / 3.0))
-        if k + 1 < len(task.segments) and task.dwell_s > 2 * side_s:
-            t = np.array([segment.end_s + side_s, task.segments[k + 1].start_s - side_s])
-            pieces.append((t, np.full(2, 0.5 * (t[1] - t[0]))))
-    times = np.concatenate([[0.0], *(t for t, _ in pieces), [task.duration_s]])
-    weights = np.concatenate([[0.0], *(w for _, w in pieces), [0.0]])
-    edges = np.cumsum([1, *(len(t) for t, _ in pieces)])  # first index of each next piece
-    for i in edges:  # the trapezoid over the gap before each piece and before T
-        gap = 0.5 * (times[i] - times[i - 1])
-        weights[i - 1] += gap
-        weights[i] += gap
-    return times, weights
+    if not isinstance(robot, Robot):
+        raise InvalidValueError("robot", robot, "a Robot (rrp_pin.build_arm, rrp_pin.load_robot)")
+    if load is None:
+        load = Case(arm=robot.spec, force_world=(0.0, 0.0, 0.0), kind="trajectory")
+    elif not isinstance(load, Case) or load.kind != "trajectory" or load.arm != robot.spec:
+        raise InvalidValueError(
+            "load",
+            load,
+            'a Case(arm=robot.spec, kind="trajectory", ...) with the loads, or None',
+        )
+    if robot.payload not in (None, load.payload):
+        raise InvalidValueError(
+            "robot", robot.payload, f"a robot without a payload, or holding {load.payload}"
+        )
+    trajectory = Trajectory(t, q, qd, qdd)
+    n = len(robot.joint_names)
+    if trajectory.n_joints != n:
+        raise InvalidValueError(
+            "q",
+            f"{trajectory.n_joints} columns",
+            f"{n} columns, one per joint: {', '.join(robot.joint_names)}",
+        )
+    return _trajectory_samples(load, robot.with_payload(load.payload), trajectory)
+
+
+def _trajectory_samples(case: Case, robot: Robot, trajectory: Trajectory) -> Analysis:
+    return _joint_samples(case, robot, JointRoute(trajectory, _TRAJECTORY_SPEED_FIX))
+
+
+def _joint_samples(case: Case, robot: Robot, route: JointRoute) -> Analysis:
+    """The analysis of a joint move or a trajectory: the tip is where the joints put it."""
+    motion: JointMotion = route.motion
+    t = motion.sample_times(case.rate_hz)
+    q = motion.positions(t)
+    warnings = position_warnings(robot.joint_names, robot.prismatic, t, q, robot.bounds)
+
+    def joints(times: Array) -> tuple[Array, Array]:
+        q = motion.positions(times)
+        return q, robot.fk(q).reshape(len(times), 3)
+
+    return _samples(case, robot, route, joints, warnings, False)
 
 
 def _samples(
     case: Case,
     arm: Robot,
-    task: Task,
+    route: Route,
     joints: Callable[[Array], tuple[Array, Array]],
     warnings: tuple[str, ...],
     orientation_held: bool,
 ) -> Analysis:
-    if case.dwell_s > 0 and not case.via_m:
+    motion = route.motion
+    if case.dwell_s > 0 and len(motion.segments) < 2:
+        via = "[path] via_q" if case.kind == "joint" else "[path] via"
         warnings += (
-            f"[profile] dwell = {case.dwell_s:g} s has no effect: the tip rests only at via "
-            "points, and this path has none ([path] via)",
+            f"[profile] dwell = {case.dwell_s:g} s has no effect: the "
+            f"{'joints rest' if case.kind != 'line' else 'tip rests'} only at via points, and "
+            f"this {'move' if case.kind != 'line' else 'path'} has none ({via})",
         )
 
     def at(t: Array, fine: Callable[[], Analysis] | None) -> Analysis:
@@ -167,7 +242,7 @@ def _samples(
         return Analysis(
             case=case,
             arm=arm,
-            task=task,
+            route=route,
             joint_names=arm.joint_names,
             prismatic=arm.prismatic,
             t_s=t,
@@ -181,10 +256,10 @@ def _samples(
         )
 
     def fine() -> Analysis:
-        times, weights = fine_grid(task)
+        times, weights = motion.fine_grid()
         return dataclasses.replace(at(times, None), time_weights=weights)
 
-    return at(task.sample_times(case.rate_hz), fine)
+    return at(motion.sample_times(case.rate_hz), fine)
 
 
 def _tip_load(arm: Robot, q: Array, case: Case) -> Array:

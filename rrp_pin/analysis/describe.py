@@ -8,14 +8,13 @@ from __future__ import annotations
 
 import html as html_text
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
-
-import numpy as np
-from numpy.typing import ArrayLike, NDArray
 
 from rrp_pin.analysis._markdown import code, inert, name, table
 from rrp_pin.analysis.columns import PART_TITLES, PARTS
+from rrp_pin.analysis.motion_view import view_of
+from rrp_pin.analysis.rounding import ROUNDING_REL, ROUNDING_SI, round_off, rounding_tolerance
 
 if TYPE_CHECKING:
     from rrp_pin.analysis.result import Analysis
@@ -40,14 +39,6 @@ __all__ = [
     "when",
 ]
 
-ROUNDING_SI = 1e-9
-"""[SI units]: a number below this in size is zero but for rounding, and shown as 0."""
-
-ROUNDING_REL = 1e-9
-"""A number within this fraction of the largest magnitude of its kind (the same quantity
-over every joint and sample of the analysis: the efforts, the speeds, the powers, the
-works) is zero but for rounding too, and shown as 0 (`round_off`)."""
-
 NO_TIME = "—"
 """Shown for the time of a peak of a series that is zero everywhere."""
 
@@ -59,34 +50,6 @@ def _titles(analysis: Analysis) -> tuple[str, ...]:
     """The parts' column titles: "tip load" for the force part when a moment acts too."""
     load = "tip load" if any(analysis.case.moment_world) else "tip force"
     return tuple(load if part == "force" else title for part, title in _PART_TITLES.items())
-
-
-def rounding_tolerance(scale: float) -> float:
-    """Below this size a number of a kind whose largest magnitude is ``scale`` is 0.
-
-    ``max(ROUNDING_SI, ROUNDING_REL * scale)``: relative to the largest of its kind, and
-    never below `ROUNDING_SI` in SI units.
-    """
-    return max(ROUNDING_SI, ROUNDING_REL * float(scale)) if math.isfinite(scale) else ROUNDING_SI
-
-
-def round_off(values: ArrayLike, scale: float | None = None) -> NDArray[np.float64]:
-    """``values`` with every round-off of zero set to exactly 0, never ``-0.0``.
-
-    Parameters
-    ----------
-    values
-        Numbers of one kind (one quantity, SI units); NaN and infinity are kept.
-    scale
-        The largest magnitude of that kind; by default the largest finite one of
-        ``values``. A number within `rounding_tolerance` of 0 becomes 0.
-    """
-    array = np.asarray(values, dtype=float)
-    if scale is None:
-        finite = np.abs(array[np.isfinite(array)])
-        scale = float(np.max(finite)) if finite.size else 0.0
-    zero = np.abs(array) <= rounding_tolerance(scale)
-    return np.where(zero, 0.0, array) + 0.0  # + 0.0 turns -0.0 into 0.0
 
 
 def effort_symbol(joint: str) -> str:
@@ -110,10 +73,6 @@ def effort_scale(analysis: Analysis, joint: int) -> tuple[float, str]:
     return analysis.arm.closed_form.revolute_effort_unit
 
 
-def _mm(values: Iterable[float]) -> str:
-    return "(" + ", ".join(f"{1e3 * v if abs(v) > 1e-12 else 0.0:.4g}" for v in values) + ")"
-
-
 def arm_text(analysis: Analysis) -> str:
     """The arm in a few words: the RRP arm's dimensions, or a robot's name and tip frame."""
     own = analysis.arm.closed_form.summary(analysis.arm)
@@ -131,8 +90,8 @@ def arm_text(analysis: Analysis) -> str:
 
 
 def case_line(analysis: Analysis) -> str:
-    """The case in one line: arm, loads, path (or task) and profile."""
-    case, task = analysis.case, analysis.task
+    """The case in one line: arm, loads, motion (path, task, joint move or trajectory)."""
+    case = analysis.case
     moment = (
         f"M = ({', '.join(f'{m:g}' for m in case.moment_world)}) N·m, "
         if any(case.moment_world)
@@ -143,24 +102,10 @@ def case_line(analysis: Analysis) -> str:
         f"F = ({', '.join(f'{f:g}' for f in case.force_world)}) N, {moment}{payload}"
         f"g = ({', '.join(f'{g:g}' for g in case.gravity_world)}) m/s^2"
     )
-    limits = f"v_max = {1e3 * case.v_max_mps:.4g} mm/s, a_max = {1e3 * case.a_max_mps2:.4g} mm/s^2"
     samples = f"{len(analysis.t_s)} samples at {case.rate_hz:g} Hz"
-    points = task.points_m
-    if len(task.segments) == 1:
-        profile = task.segments[0].profile
-        shape = "triangular" if profile.is_triangular else "trapezoidal"
-        motion = (
-            f"path {1e3 * task.length_m:.4g} mm from {_mm(points[0])} to {_mm(points[-1])} mm; "
-            f"{shape} profile {limits}: t1 = {profile.t1_s:.3f} s, "
-            f"t2 = {profile.t2_s:.3f} s, T = {profile.duration_s:.3f} s"
-        )
-    else:
-        via = ", ".join(_mm(p) for p in points[1:-1])
-        motion = (
-            f"task of {len(task.segments)} moves, {1e3 * task.length_m:.4g} mm from "
-            f"{_mm(points[0])} through {via} to {_mm(points[-1])} mm, "
-            f"{task.dwell_s:g} s rest at each via point; {limits}: T = {task.duration_s:.3f} s"
-        )
+    if case.kind == "trajectory":
+        samples = f"{len(analysis.t_s)} samples"
+    motion = view_of(analysis).summary(analysis)
     return f"{arm_text(analysis)}; {loads}; {motion}; {samples}"
 
 

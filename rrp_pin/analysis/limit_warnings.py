@@ -1,8 +1,8 @@
-"""Warnings about the URDF's limits: joints driven faster, or loaded harder, than allowed.
+"""Warnings about the URDF's limits: joints driven faster, further or harder than allowed.
 
-One line per joint over a limit: its peak speed against its velocity limit, or its peak
-utilisation (|total| / effort limit) and when. The efforts stay right either way; the
-line says what to change.
+One line per joint over a limit: its peak speed against its velocity limit, its values
+outside its position limits, or its peak utilisation (|total| / effort limit) and when.
+The efforts stay right either way; the line says what to change.
 """
 
 from __future__ import annotations
@@ -12,7 +12,10 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["effort_warnings", "self_holding_warnings", "velocity_warnings"]
+__all__ = ["effort_warnings", "position_warnings", "self_holding_warnings", "velocity_warnings"]
+
+SPEED_FIX = "lower v_max and a_max, or check the limit"
+"""What a line's velocity warning says to change."""
 
 Array = NDArray[np.float64]
 
@@ -25,6 +28,7 @@ def velocity_warnings(
     velocity_limits: Array,
     *,
     skip: Sequence[str] = (),
+    fix: str = SPEED_FIX,
 ) -> tuple[str, ...]:
     """One line per joint whose peak |speed| exceeds its (finite, positive) velocity limit.
 
@@ -41,6 +45,8 @@ def velocity_warnings(
     skip
         Joints another warning covers (the RRP arm's theta1, see
         `rrp_pin.rrp.axis_warning`).
+    fix
+        What to change, in words (a line's, a joint move's or a trajectory's).
     """
     out = []
     for j, name in enumerate(joint_names):
@@ -53,8 +59,43 @@ def velocity_warnings(
             unit = "m/s" if prismatic[j] else "rad/s"
             out.append(
                 f"joint {name} moves at up to {peak:.3g} {unit} (at t = {t_s[i]:.4g} s), over "
-                f"its URDF velocity limit of {limit:.3g} {unit}; lower v_max and a_max, or "
-                "check the limit"
+                f"its URDF velocity limit of {limit:.3g} {unit}; {fix}"
+            )
+    return tuple(out)
+
+
+def position_warnings(
+    joint_names: Sequence[str],
+    prismatic: Sequence[bool],
+    t_s: Array,
+    q: Array,
+    bounds: tuple[Array, Array],
+) -> tuple[str, ...]:
+    """One line per joint whose values leave its URDF position limits (a joint motion's).
+
+    Parameters
+    ----------
+    joint_names, prismatic
+        The joints and their kinds.
+    t_s
+        Sample times [s].
+    q
+        Joint values [rad or m] at the samples, ``(N, n)``.
+    bounds
+        Lower and upper limit of each joint [rad or m] (infinite: none).
+    """
+    out = []
+    lower, upper = bounds
+    for j, name in enumerate(joint_names):
+        below, above = lower[j] - q[:, j], q[:, j] - upper[j]
+        beyond = np.maximum(below, above)
+        i = int(np.argmax(beyond))
+        if beyond[i] > 0:
+            unit = "m" if prismatic[j] else "rad"
+            out.append(
+                f"joint {name} reaches {q[i, j]:.6g} {unit} (at t = {t_s[i]:.4g} s), outside "
+                f"its URDF limits [{lower[j]:.6g}, {upper[j]:.6g}] {unit}; the efforts are "
+                "those of the motion as given: check the motion or the limits"
             )
     return tuple(out)
 

@@ -1,9 +1,11 @@
 """The result of an analysis: samples, holding efforts, sizing, and the table of them all.
 
 An [`Analysis`][rrp_pin.Analysis] is what [`rrp_pin.analyze`][] returns: the samples, their holding
-efforts, the joint motion that moves the tip along the task (the RRP arm's rates are the
-exact derivatives of its closed-form inverse kinematics, a robot's solve ``J qd = v`` and
-``J qdd + Jdot qd = a``) and the inertial efforts ``M qdd + C qd`` it takes. It checks itself
+efforts, the joint motion (along a line, the one that moves the tip along the task: the
+RRP arm's rates are the exact derivatives of its closed-form inverse kinematics, a
+robot's solve ``J qd = v`` and ``J qdd + Jdot qd = a``; along a joint move or a trajectory,
+the motion's own: `rrp_pin.analysis.route`) and the inertial efforts ``M qdd + C qd`` it
+takes. It checks itself
 ([`Analysis.check`][rrp_pin.analysis.result.Analysis.check]), gives the ``reactions.csv``
 table as columns ([`Analysis.columns`][rrp_pin.analysis.result.Analysis.columns]) or as a
 pandas DataFrame
@@ -33,10 +35,11 @@ from rrp_pin.analysis.limit_warnings import (
 from rrp_pin.analysis.motor_sizing import MotorSizing, size_motors
 from rrp_pin.analysis.polytope import ForcePolytope, force_polytopes
 from rrp_pin.analysis.quasi_static import QuasiStatic, quasi_static
+from rrp_pin.analysis.route import Route
 from rrp_pin.analysis.sizing import Sizing, size_actuators
 from rrp_pin.config.case import Case
 from rrp_pin.errors import MissingExtraError, ResultCheckError
-from rrp_pin.motion.task import Task
+from rrp_pin.motion.motion import Motion
 from rrp_pin.motion.tracking import rotation_angle
 from rrp_pin.robot.robot import Robot
 
@@ -85,9 +88,10 @@ class Analysis:
         The analysed case.
     arm
         The arm or robot it was analysed with.
-    task
-        The tip's straight moves and their profiles, defaults resolved (one segment
-        unless the case has via points).
+    route
+        How the joints follow the motion ([`task`][rrp_pin.analysis.result.Analysis.task]):
+        after the tip along a line, or as a joint move or a trajectory gives them
+        (`rrp_pin.analysis.route`).
     joint_names
         Names of the joints, in column order.
     prismatic
@@ -115,12 +119,12 @@ class Analysis:
         [`fine`][rrp_pin.analysis.result.Analysis.fine].
     time_weights
         Quadrature weights [s] of the samples, ``∫ f dt = sum(w f)``, when they are a
-        fine grid (`rrp_pin.analysis.analyze.fine_grid`).
+        fine grid ([`Timeline.fine_grid`][rrp_pin.motion.timeline.Timeline.fine_grid]).
     """
 
     case: Case
     arm: Robot = field(repr=False)
-    task: Task
+    route: Route
     joint_names: tuple[str, ...]
     prismatic: tuple[bool, ...]
     t_s: Array
@@ -132,6 +136,15 @@ class Analysis:
     orientation_held: bool = False
     fine_motion: Callable[[], Analysis] | None = field(default=None, repr=False)
     time_weights: Array | None = field(default=None, repr=False)
+
+    @property
+    def task(self) -> Motion:
+        """The motion, defaults resolved (`rrp_pin.motion.motion`).
+
+        A line's [`Task`][rrp_pin.Task] (straight moves on their profiles, one segment
+        unless the case has via points), a joint move or a trajectory.
+        """
+        return self.route.motion
 
     @property
     def total(self) -> Array:
@@ -159,20 +172,24 @@ class Analysis:
         """
         return self.gravity + self.moment
 
+    @functools.cached_property
+    def _profile(self) -> tuple[Array, Array, Array]:
+        return self.route.profile(self)
+
     @property
     def path_s_m(self) -> Array:
-        """Distance along the task's path at each sample [m], from its start."""
-        return self.task.distance(self.t_s)
+        """Distance along the tip's path at each sample [m], from its start."""
+        return self._profile[0]
 
     @property
     def speed_mps(self) -> Array:
         """Tip speed along the current segment at each sample [m/s]."""
-        return self.task.velocity(self.t_s)
+        return self._profile[1]
 
     @property
     def accel_mps2(self) -> Array:
         """Tip acceleration along the current segment at each sample [m/s^2]."""
-        return self.task.acceleration(self.t_s)
+        return self._profile[2]
 
     @property
     def segment(self) -> NDArray[np.int64]:
@@ -185,22 +202,13 @@ class Analysis:
         return self.arm.tip_jacobian(self.q).reshape(len(self.q), 3, -1)
 
     @functools.cached_property
-    def _tip_motion(self) -> tuple[Array, Array]:
-        """Tip velocity [m/s] and acceleration [m/s^2], world frame, at the samples."""
-        return self.task.velocity_world(self.t_s), self.task.acceleration_world(self.t_s)
+    def tip_motion(self) -> tuple[Array, Array]:
+        """Tip velocity [m/s] and acceleration [m/s^2], world frame, at the samples, ``(N, 3)``."""
+        return self.route.tip_motion(self)
 
     @functools.cached_property
     def _rates(self) -> tuple[Array, Array]:
-        v, a = self._tip_motion
-        return self.arm.closed_form.rates(
-            self.arm,
-            self.q,
-            self.p_m,
-            v,
-            a,
-            self.tip_jacobians,
-            hold_orientation=self.orientation_held,
-        )
+        return self.route.rates(self)
 
     @functools.cached_property
     def orientation_deviation_rad(self) -> float:
@@ -296,12 +304,18 @@ class Analysis:
     @functools.cached_property
     def warnings(self) -> tuple[str, ...]:
         """Every one-line warning: the path's, the joints' limits, the quasi-static verdict."""
-        skip = self.arm.closed_form.speed_warned  # the closed form's own warnings say it
+        skip = self.route.speed_warned(self)  # the path's own warnings say it
         limits = np.asarray(self.arm.model.velocityLimit, dtype=float)
         return (
             *self.path_warnings,
             *velocity_warnings(
-                self.joint_names, self.prismatic, self.t_s, self.joint_velocity, limits, skip=skip
+                self.joint_names,
+                self.prismatic,
+                self.t_s,
+                self.joint_velocity,
+                limits,
+                skip=skip,
+                fix=self.route.speed_fix,
             ),
             *effort_warnings(self.joint_names, self.t_s, self.sizing.utilisation),
             *self_holding_warnings(
@@ -363,12 +377,13 @@ class Analysis:
         fk_error = self._forward_kinematics[0]
         if fk_error > position_tol_m:
             raise ResultCheckError("forward kinematics of q against p", fk_error, position_tol_m)
-        path_error = float(np.max(np.abs(self.task.point(self.t_s) - self.p_m)))
+        what, path_error = self.route.path_error(self)
         if path_error > position_tol_m:
-            raise ResultCheckError("tip points against the path", path_error, position_tol_m)
-        t = self.t_s
+            raise ResultCheckError(what, path_error, position_tol_m)
+        t, start = self.t_s, self.task.start_s
         gaps = [float(np.min(np.abs(t - s))) for s in self.task.switch_times_s]
-        time_error = max([abs(float(t[0])), abs(float(t[-1] - self.task.duration_s)), *gaps])
+        end = start + self.task.duration_s
+        time_error = max([abs(float(t[0]) - start), abs(float(t[-1] - end)), *gaps])
         if time_error > time_tol_s or np.any(np.diff(t) <= 0):
             raise ResultCheckError(
                 "sample times (0, every segment's start, t1, t2 and end, T, increasing)",

@@ -1,4 +1,12 @@
-"""A load case: the arm, the loads, the path and the motion limits; the seed's by default."""
+"""A load case: the arm, the loads, the motion and its limits; the seed's by default.
+
+The motion is one of three kinds (``kind``): straight tip moves through via points
+(``"line"``, the default: a [`Task`][rrp_pin.Task]), straight moves in joint space from the
+robot's start configuration (``"joint"``: a
+[`JointMove`][rrp_pin.motion.joint_move.JointMove]) or a recorded or planned trajectory
+(``"trajectory"``: a [`Trajectory`][rrp_pin.motion.trajectory.Trajectory], from a CSV file
+or from arrays).
+"""
 
 from __future__ import annotations
 
@@ -6,7 +14,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from rrp_pin import _validate as v
 from rrp_pin._validate import (
@@ -18,12 +26,33 @@ from rrp_pin._validate import (
     check_range,
 )
 from rrp_pin.errors import InvalidValueError
+from rrp_pin.motion.joint_move import JointMove
 from rrp_pin.motion.task import MAX_VIA_POINTS, Task
 from rrp_pin.robot.payload import Payload
 from rrp_pin.robot.robot import RobotDescription, RobotSpec
 from rrp_pin.rrp.arm import ArmParams
 
-__all__ = ["SEED_FORCE_N", "SEED_MOVE_M", "Case", "seed_case"]
+__all__ = [
+    "JOINT_RAMP_S",
+    "JOINT_SPEED_SHARE",
+    "KINDS",
+    "SEED_FORCE_N",
+    "SEED_MOVE_M",
+    "Case",
+    "seed_case",
+]
+
+KINDS = ("line", "joint", "trajectory")
+"""The kinds of motion a case may have."""
+
+JOINT_SPEED_SHARE = 0.5
+"""A joint move's default ``qd_max``: this share of each joint's URDF velocity limit."""
+
+JOINT_RAMP_S = 0.5
+"""A joint move's default ``qdd_max``: the default ``qd_max`` reached in this time [s]."""
+
+_TIP_PATH_KEYS = (("start_m", "start"), ("end_m", "end"), ("move_m", "move"), ("via_m", "via"))
+_JOINT_KEYS = (("q_end", "q_end"), ("via_q", "via_q"), ("qd_max", "qd_max"), ("qdd_max", "qdd_max"))
 
 SEED_MOVE_M: tuple[float, float, float] = tuple(
     float(c) for c in 0.03125 * np.array([-1.0, -1.0, -2.0]) / math.sqrt(6.0)
@@ -34,11 +63,43 @@ SEED_FORCE_N: tuple[float, float, float] = (15.0, -20.0, 15.0)
 """The seed's tip force [N], world axes: the RRP arm's default."""
 
 Vector = tuple[float, float, float]
+Array = NDArray[np.float64]
 
 
 def _vector(name: str, value: object) -> Vector:
     x, y, z = as_vector(name, value)  # type: ignore[arg-type]
     return (float(x), float(y), float(z))
+
+
+def _joint_limit(name: str, value: object) -> float | tuple[float, ...] | None:
+    """A joint move's limit: ``None``, one positive number, or one per joint."""
+    if value is None:
+        return None
+    if isinstance(value, str | bytes) or not hasattr(value, "__len__"):
+        return as_positive(name, value)
+    return tuple(as_positive(f"{name}[{j}]", v) for j, v in enumerate(value))  # type: ignore[arg-type]
+
+
+def _joint_points(name: str, value: object) -> tuple[tuple[float, ...], ...]:
+    """``via_q`` as a tuple of joint points, at most `MAX_VIA_POINTS` of them."""
+    if isinstance(value, str | bytes) or not hasattr(value, "__len__"):
+        raise InvalidValueError(name, value, "a sequence of joint points [rad or m]")
+    if len(value) > MAX_VIA_POINTS:  # type: ignore[arg-type]
+        raise InvalidValueError(
+            name,
+            f"{len(value)} points",
+            f"at most {MAX_VIA_POINTS} via points",  # type: ignore[arg-type]
+        )
+    return tuple(_joint_values(f"{name}[{i}]", p) for i, p in enumerate(value))  # type: ignore[arg-type]
+
+
+def _joint_values(name: str, value: object) -> tuple[float, ...]:
+    """Joint values [rad or m], each finite and at most `rrp_pin._validate.MAX_JOINT_VALUE`."""
+    if isinstance(value, str | bytes) or not hasattr(value, "__len__") or not len(value):  # type: ignore[arg-type]
+        raise InvalidValueError(name, value, "a list of joint values [rad or m], one per joint")
+    values = tuple(as_finite(f"{name}[{j}]", x) for j, x in enumerate(value))  # type: ignore[arg-type]
+    check_range(name, values, most=v.MAX_JOINT_VALUE, unit="rad or m")
+    return values
 
 
 def _points(name: str, value: object) -> tuple[Vector, ...]:
@@ -124,6 +185,22 @@ class Case:
     payload_inertia_kgm2
         Its inertia ``(Ixx, Iyy, Izz, Ixy, Ixz, Iyz)`` [kg·m²] about its centre, tip frame's
         axes (a rigid body's: `rrp_pin.robot.payload.Payload`).
+    kind
+        The kind of motion (`KINDS`): ``"line"``, straight tip moves from ``start_m``
+        through ``via_m`` to the end; ``"joint"``, straight moves in joint space from the
+        robot's start configuration through ``via_q`` to ``q_end``; ``"trajectory"``, the
+        rows of ``trajectory_file`` (or of arrays given to
+        [`rrp_pin.analyze_trajectory`][]). The tip's keys (``start_m``, ``end_m``,
+        ``move_m``, ``via_m``) are for a line only, the joints' (``q_end``, ``via_q``,
+        ``qd_max``, ``qdd_max``) for a joint move only.
+    q_end, via_q
+        A joint move's end and via points [rad or m], one value per driven joint.
+    qd_max, qdd_max
+        A joint move's velocity [rad/s or m/s] and acceleration [rad/s^2 or m/s^2]
+        limits: one for every joint or one per joint; ``None``: `JOINT_SPEED_SHARE` of
+        the URDF's velocity limits, reached in `JOINT_RAMP_S`.
+    trajectory_file
+        The CSV file of a trajectory (`rrp_pin.config.trajectory_file`).
 
     Raises
     ------
@@ -149,6 +226,12 @@ class Case:
     payload_mass_kg: float = 0.0
     payload_com_m: Vector = (0.0, 0.0, 0.0)
     payload_inertia_kgm2: tuple[float, ...] = (0.0,) * 6
+    kind: str = "line"
+    q_end: tuple[float, ...] | None = None
+    via_q: tuple[tuple[float, ...], ...] = ()
+    qd_max: float | tuple[float, ...] | None = None
+    qdd_max: float | tuple[float, ...] | None = None
+    trajectory_file: str | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.arm, RobotDescription):
@@ -191,6 +274,17 @@ class Case:
             raise InvalidValueError(
                 "orientation", self.orientation, '"hold" or "free" (or leave it out)'
             )
+        if self.kind != "line":
+            self._check_joint_motion()
+            return
+        for name, key in _JOINT_KEYS:
+            if getattr(self, name) not in (None, ()):
+                raise InvalidValueError(
+                    key,
+                    getattr(self, name),
+                    'none for a line ([path] kind = "line")',
+                    f'{key} is for a joint move: set [path] kind = "joint"',
+                )
         if robot and self.end_m is None and self.move_m is None:
             raise InvalidValueError(
                 "end",
@@ -208,6 +302,52 @@ class Case:
             )
         if self.arm.home_tip is not None or self.start_m is not None:
             self.task()  # refuses a segment of no length, or too many samples
+
+    def _check_joint_motion(self) -> None:
+        """Check a joint move's or a trajectory's keys; the tip's path keys are not theirs."""
+        if self.kind not in KINDS:
+            raise InvalidValueError("kind", self.kind, '"line", "joint" or "trajectory"')
+        for name, key in _TIP_PATH_KEYS:
+            if getattr(self, name) not in (None, ()):
+                raise InvalidValueError(
+                    key,
+                    getattr(self, name),
+                    f"none for a {self._kind_words}",
+                    f"{key} is a tip point of a line; give the joints' values instead",
+                )
+        if self.orientation == "hold":
+            raise InvalidValueError(
+                "orientation",
+                "hold",
+                f'"free" (or none) for a {self._kind_words}',
+                "the joints' own motion sets the tool's orientation",
+            )
+        if self.kind == "trajectory":
+            for name, key in _JOINT_KEYS:
+                if getattr(self, name) not in (None, ()):
+                    raise InvalidValueError(
+                        key,
+                        getattr(self, name),
+                        "none for a trajectory",
+                        "a trajectory's rows give the joints",
+                    )
+            if self.trajectory_file is not None and not isinstance(self.trajectory_file, str):
+                raise InvalidValueError("file", self.trajectory_file, "the path of a CSV file")
+            return
+        if self.trajectory_file is not None:
+            raise InvalidValueError("file", self.trajectory_file, "none for a joint move")
+        if self.q_end is None:
+            raise InvalidValueError(
+                "q_end", None, "the joint values [rad or m] the move ends at, one per joint"
+            )
+        object.__setattr__(self, "q_end", _joint_values("q_end", self.q_end))
+        object.__setattr__(self, "via_q", _joint_points("via_q", self.via_q))
+        for name in ("qd_max", "qdd_max"):
+            object.__setattr__(self, name, _joint_limit(name, getattr(self, name)))
+
+    @property
+    def _kind_words(self) -> str:
+        return {"joint": "joint move", "trajectory": "trajectory"}.get(self.kind, "line")
 
     def _check_bounds(self) -> None:
         """Refuse numbers so large (or small) that the analysis would overflow."""
@@ -273,6 +413,92 @@ class Case:
         if self.payload_mass_kg == 0:
             return None
         return Payload(self.payload_mass_kg, self.payload_com_m, self.payload_inertia_kgm2)
+
+    def joint_move(
+        self,
+        q_start: ArrayLike,
+        velocity_limits: ArrayLike,
+        joint_names: tuple[str, ...],
+    ) -> JointMove:
+        """A joint move's segments from ``q_start`` through ``via_q`` to ``q_end``.
+
+        Parameters
+        ----------
+        q_start
+            The robot's start configuration [rad or m], shape ``(n,)``.
+        velocity_limits
+            The URDF's velocity limit of each joint [rad/s or m/s], for the default
+            ``qd_max`` and ``qdd_max`` (`JOINT_SPEED_SHARE`, `JOINT_RAMP_S`).
+        joint_names
+            The driven joints, in order, for messages.
+
+        Raises
+        ------
+        InvalidValueError
+            Named as in a config (``[path] q_end``, ``[profile] qd_max``), for a point or
+            a limit with the wrong number of joints, a default limit where the URDF gives
+            none, or a point the move cannot reach (see
+            [`JointMove.through`][rrp_pin.motion.joint_move.JointMove.through]).
+        """
+        if self.kind != "joint" or self.q_end is None:
+            raise InvalidValueError("[path] kind", self.kind, '"joint" with a q_end')
+        n = len(joint_names)
+        joints = ", ".join(joint_names)
+        for key, point in (
+            ("q_end", self.q_end),
+            *((f"via_q[{i}]", p) for i, p in enumerate(self.via_q)),
+        ):
+            if len(point) != n:
+                raise InvalidValueError(
+                    f"[path] {key}",
+                    list(point),
+                    f"{n} joint values [rad or m], one per joint: {joints}",
+                )
+        limits = np.asarray(velocity_limits, dtype=float)
+        speeds = self._limit(
+            "qd_max", self.qd_max, n, joints, joint_names, JOINT_SPEED_SHARE * limits
+        )
+        default_accel = JOINT_SPEED_SHARE * limits / JOINT_RAMP_S
+        accels = self._limit("qdd_max", self.qdd_max, n, joints, joint_names, default_accel)
+        names = [
+            "start configuration",
+            *(f"[path] via_q[{i}]" for i in range(len(self.via_q))),
+            "[path] q_end",
+        ]
+        points = np.vstack(
+            [np.asarray(q_start, dtype=float), *map(np.array, self.via_q), np.array(self.q_end)]
+        )
+        move = JointMove.through(points, speeds, accels, dwell_s=self.dwell_s, names=names)
+        move.sample_count(self.rate_hz)  # refuses too many samples
+        return move
+
+    @staticmethod
+    def _limit(
+        key: str,
+        value: float | tuple[float, ...] | None,
+        n: int,
+        joints: str,
+        joint_names: tuple[str, ...],
+        default: Array,
+    ) -> Array:
+        """A joint move's limit per joint: given (one or ``n``), or the URDF's default."""
+        if isinstance(value, tuple):
+            if len(value) != n:
+                raise InvalidValueError(
+                    f"[profile] {key}", list(value), f"one number, or {n}: one per joint ({joints})"
+                )
+            return np.array(value)
+        if value is not None:
+            return np.full(n, value)
+        bad = np.flatnonzero(~(np.isfinite(default) & (default > 0)))
+        if bad.size:
+            raise InvalidValueError(
+                f"[profile] {key}",
+                None,
+                f"a limit for joint {joint_names[int(bad[0])]}: its URDF gives no velocity limit",
+                f"give [profile] {key} (one number, or one per joint)",
+            )
+        return default
 
     def task(self, home_tip_m: ArrayLike | None = None) -> Task:
         """The tip's task: straight moves from the start through the via points to the end.

@@ -13,23 +13,27 @@ import difflib
 import os
 import stat
 import tomllib
+from dataclasses import dataclass
 from pathlib import Path
 
 from rrp_pin._validate import is_real_number, to_float
 from rrp_pin.config.case import Case
 from rrp_pin.config.schema import SCHEMA, KeySpec
 from rrp_pin.errors import MAX_VALUE_CHARS, ConfigError, InvalidValueError, abbreviate
-from rrp_pin.motion.task import Task
+from rrp_pin.motion.motion import Motion
 from rrp_pin.robot.robot import RobotSpec
 from rrp_pin.rrp.arm import ArmParams
 
 __all__ = [
+    "CONFIG_FILE",
     "MAX_CONFIG_BYTES",
     "SCHEMA",
     "KeySpec",
+    "TextFile",
     "case_as_config",
     "load_config",
     "parse_config",
+    "read_text",
 ]
 
 MAX_CONFIG_BYTES = 1 << 20
@@ -70,7 +74,33 @@ def _check_type(name: str, spec: KeySpec, value: object) -> object:
         return tuple(to_float(name, v) if spec.kind == "numbers" else v for v in value)
     if spec.kind == "points":
         return _check_points(name, spec, value)
+    if spec.kind == "rows":
+        return _check_rows(name, spec, value)
+    if spec.kind == "limit":
+        if _is_number(value):
+            return to_float(name, value)
+        if not isinstance(value, list) or not value or not all(_is_number(v) for v in value):
+            raise InvalidValueError(
+                name, value, f"a number in {spec.unit}, or a list of them: one per joint"
+            )
+        return tuple(to_float(name, v) for v in value)
     return _check_vector(name, spec, value)
+
+
+def _check_rows(name: str, spec: KeySpec, value: object) -> tuple[tuple[float, ...], ...]:
+    expected = f"a list of joint points [[q1, q2, ...], ...] in {spec.unit}"
+    if not isinstance(value, list) or not value:
+        raise InvalidValueError(name, value, expected)
+    if not all(isinstance(v, list) for v in value):
+        raise InvalidValueError(
+            name, value, expected, "one point is written [[q1, q2, ...]], with two brackets"
+        )
+    rows = []
+    for i, row in enumerate(value):
+        if not row or not all(_is_number(v) for v in row):
+            raise InvalidValueError(f"{name}[{i}]", row, f"a list of numbers in {spec.unit}")
+        rows.append(tuple(to_float(f"{name}[{i}]", v) for v in row))
+    return tuple(rows)
 
 
 def _check_points(name: str, spec: KeySpec, value: object) -> tuple[tuple[float, ...], ...]:
@@ -105,13 +135,20 @@ def _check_vector(name: str, spec: KeySpec, value: object) -> tuple[float, ...]:
     return tuple(to_float(name, v) for v in value)
 
 
+def _relative(path: str, source: str) -> str:
+    """A path in a config read from ``source``: relative to the config's folder."""
+    if source == "config" or Path(path).is_absolute():
+        return path
+    return str(Path(source).parent / path)
+
+
 def _robot_paths(values: dict[str, object], source: str) -> dict[str, object]:
     """Relative ``urdf`` and ``package_dirs`` paths are relative to the config's folder."""
     if source == "config":
         return values
 
     def relative(path: str) -> str:
-        return path if Path(path).is_absolute() else str(Path(source).parent / path)
+        return _relative(path, source)
 
     urdf = values.get("urdf")
     if isinstance(urdf, str):
@@ -171,9 +208,31 @@ def parse_config(data: dict[str, object], source: str = "config") -> Case:
             target[spec.field] = checked
     if "robot" in data:
         robot_values = _robot_paths(robot_values, source)
+    if case_values.get("kind") == "trajectory":
+        raise InvalidValueError(
+            "[path] kind",
+            "trajectory",
+            '"line" or "joint"',
+            'a trajectory comes from a file: [trajectory] file = "traj.csv", without [path]',
+        )
+    if "trajectory" in data:
+        if "path" in data:
+            raise ConfigError(
+                source,
+                "both [path] and [trajectory]",
+                "a trajectory's rows are the motion: give [path] or [trajectory], not both",
+            )
+        if "file" not in data["trajectory"]:  # type: ignore[operator]
+            raise ConfigError(
+                source, "[trajectory] has no file", 'add [trajectory] file = "traj.csv"'
+            )
+        case_values["kind"] = "trajectory"
+        case_values["trajectory_file"] = _relative(str(case_values["trajectory_file"]), source)
     try:
         arm = RobotSpec(**robot_values) if "robot" in data else ArmParams(**arm_values)  # type: ignore[arg-type]
-        _check_path_end(data.get("path", {}), robot="robot" in data, source=source)
+        kind = case_values.get("kind", "line")
+        if kind == "line":
+            _check_path_end(data.get("path", {}), robot="robot" in data, source=source)
         return Case(arm=arm, **case_values)  # type: ignore[arg-type]
     except InvalidValueError as error:
         raise InvalidValueError(
@@ -220,53 +279,87 @@ def _kind(mode: int) -> str:
     return "not a regular file"
 
 
-def _not_regular(source: str, mode: int) -> ConfigError:
-    return ConfigError(
-        source, f"{_kind(mode)}, not a regular file", "give the path of a TOML config file"
-    )
+@dataclass(frozen=True)
+class TextFile:
+    """A kind of text file a user gives, for `read_text` and its messages.
+
+    Attributes
+    ----------
+    kind
+        What it is (``"config"``).
+    format
+        Its format (``"TOML"``).
+    max_bytes
+        Its largest size [bytes], and that size in words (``"1 MiB"``).
+    """
+
+    kind: str
+    format: str
+    max_bytes: int
+    max_words: str
+
+    def not_regular(self, source: str, mode: int) -> ConfigError:
+        """The error for a path that is not a regular file."""
+        return ConfigError(
+            source,
+            f"{_kind(mode)}, not a regular file",
+            f"give the path of a {self.format} {self.kind} file",
+        )
+
+    def too_big(self, source: str, size: str) -> ConfigError:
+        """The error for a file larger than ``max_bytes``."""
+        return ConfigError(
+            source,
+            f"{size} bytes, more than a {self.kind} may have ({self.max_bytes} bytes, "
+            f"{self.max_words})",
+            f"give a {self.format} {self.kind} file of at most {self.max_words}",
+        )
 
 
-def _too_big(source: str, size: str) -> ConfigError:
-    return ConfigError(
-        source,
-        f"{size} bytes, more than a config may have ({MAX_CONFIG_BYTES} bytes, 1 MiB)",
-        "give a TOML config file of at most 1 MiB",
-    )
+CONFIG_FILE = TextFile("config", "TOML", MAX_CONFIG_BYTES, "1 MiB")
+"""A config file."""
 
 
-def _read_text(source: str, path: str | os.PathLike[str]) -> str:
-    """The text of a regular file of at most `MAX_CONFIG_BYTES`, with universal newlines.
+def read_text(source: str, path: str | os.PathLike[str], file: TextFile = CONFIG_FILE) -> str:
+    """The text of a regular file of at most ``file.max_bytes``, with universal newlines.
 
     It is stat-ed before it is opened (a FIFO or a device is never opened) and opened
     without blocking (should a FIFO take its place in between, the open returns and the
     second check refuses it).
+
+    Raises
+    ------
+    ConfigError
+        If it is missing, unreadable, not a regular file, too large or not UTF-8.
     """
     try:
         mode = os.stat(path).st_mode
         if not stat.S_ISREG(mode):
-            raise _not_regular(source, mode)
+            raise file.not_regular(source, mode)
         fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
-        with os.fdopen(fd, "rb") as file:
-            info = os.fstat(file.fileno())
+        with os.fdopen(fd, "rb") as opened:
+            info = os.fstat(opened.fileno())
             if not stat.S_ISREG(info.st_mode):
-                raise _not_regular(source, info.st_mode)
-            if info.st_size > MAX_CONFIG_BYTES:
-                raise _too_big(source, str(info.st_size))
-            raw = file.read(MAX_CONFIG_BYTES + 1)
+                raise file.not_regular(source, info.st_mode)
+            if info.st_size > file.max_bytes:
+                raise file.too_big(source, str(info.st_size))
+            raw = opened.read(file.max_bytes + 1)
     except FileNotFoundError:
-        raise ConfigError(source, "config file not found", "give the path of a TOML file") from None
+        raise ConfigError(
+            source, f"{file.kind} file not found", f"give the path of a {file.format} file"
+        ) from None
     except OSError as error:
         reason = error.strerror or type(error).__name__
         raise ConfigError(
-            source, f"cannot read it ({reason})", "give a readable UTF-8 TOML file"
+            source, f"cannot read it ({reason})", f"give a readable UTF-8 {file.format} file"
         ) from None
-    if len(raw) > MAX_CONFIG_BYTES:  # it grew since the fstat
-        raise _too_big(source, "more than " + str(MAX_CONFIG_BYTES))
+    if len(raw) > file.max_bytes:  # it grew since the fstat
+        raise file.too_big(source, "more than " + str(file.max_bytes))
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as error:
         raise ConfigError(
-            source, f"cannot read it ({error})", "give a readable UTF-8 TOML file"
+            source, f"cannot read it ({error})", f"give a readable UTF-8 {file.format} file"
         ) from None
     return text.replace("\r\n", "\n").replace("\r", "\n")  # as a text-mode read
 
@@ -289,7 +382,7 @@ def load_config(path: str | os.PathLike[str]) -> Case:
     if not isinstance(path, str | os.PathLike):
         raise InvalidValueError("config path", path, "the path of a TOML file (str or Path)")
     source = str(path)
-    text = _read_text(source, path)
+    text = read_text(source, path)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
@@ -309,7 +402,7 @@ def load_config(path: str | os.PathLike[str]) -> Case:
     return parse_config(data, source)
 
 
-def case_as_config(case: Case, task: Task | None = None) -> dict[str, dict[str, object]]:
+def case_as_config(case: Case, task: Motion | None = None) -> dict[str, dict[str, object]]:
     """The config (CONTRACT's schema, SI units) that `parse_config` turns into ``case``.
 
     Keys whose value is a default behaviour (``None``: no start point, the URDF's effort
@@ -321,9 +414,12 @@ def case_as_config(case: Case, task: Task | None = None) -> dict[str, dict[str, 
     case
         The case.
     task
-        Its resolved task: when given, ``[path] start`` and ``end`` are its first and last
-        points (so that a robot's start, found from ``q_start``, is explicit too).
+        Its resolved motion: when it is a line's [`Task`][rrp_pin.Task], ``[path] start``
+        and ``end`` are its first and last points (so that a robot's start, found from
+        ``q_start``, is explicit too).
     """
+    if task is not None and task.kind != "line":
+        task = None
     arm_table = case.arm.config_table
     out: dict[str, dict[str, object]] = {}
     for table, keys in SCHEMA.items():
@@ -334,8 +430,10 @@ def case_as_config(case: Case, task: Task | None = None) -> dict[str, dict[str, 
         for key, spec in keys.items():
             value = getattr(source, spec.field)
             if task is not None and spec.field in ("start_m", "end_m"):
-                value = task.points_m[0 if spec.field == "start_m" else -1].tolist()
-            if key == "urdf" and value is not None:
+                value = task.points_m[0 if spec.field == "start_m" else -1].tolist()  # type: ignore[attr-defined]
+            if (key == "kind" and value in ("line", "trajectory")) or key == "via_q":
+                value = None if key == "kind" else [list(p) for p in value] or None
+            if key in ("urdf", "file") and value is not None:
                 value = str(Path(value).resolve())  # the config may be read from elsewhere
             if key == "package_dirs":
                 value = [str(Path(d).resolve()) for d in value] or None

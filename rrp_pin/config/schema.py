@@ -19,7 +19,9 @@ class KeySpec:
     ----------
     kind
         ``"number"``, ``"vector"`` (three numbers), ``"string"``, ``"numbers"`` or
-        ``"strings"`` (lists of any length), ``"points"`` (a non-empty list of vectors).
+        ``"strings"`` (lists of any length), ``"points"`` (a non-empty list of vectors),
+        ``"rows"`` (a non-empty list of lists of numbers), ``"limit"`` (a number, or a
+        list of numbers: one per joint).
     unit
         SI unit of the value.
     field
@@ -75,12 +77,24 @@ SCHEMA: dict[str, dict[str, KeySpec]] = {
         "orientation": KeySpec(
             "string", "", "orientation", '"hold" the tool\'s start orientation, or "free"'
         ),
+        "kind": KeySpec("string", "", "kind", '"line" (default) or "joint": a joint-space move'),
+        "q_end": KeySpec("numbers", "rad or m", "q_end", "joint move: its end, every joint"),
+        "via_q": KeySpec("rows", "rad or m", "via_q", "joint move: points between, a stop at each"),
     },
     "profile": {
         "v_max": KeySpec("number", "m/s", "v_max_mps", "speed limit of the tip"),
         "a_max": KeySpec("number", "m/s^2", "a_max_mps2", "acceleration limit of the tip"),
         "rate": KeySpec("number", "Hz", "rate_hz", "sampling rate"),
         "dwell": KeySpec("number", "s", "dwell_s", "rest at each via point (default 0)"),
+        "qd_max": KeySpec(
+            "limit", "rad/s or m/s", "qd_max", "joint move: velocity limit, one or per joint"
+        ),
+        "qdd_max": KeySpec(
+            "limit",
+            "rad/s^2 or m/s^2",
+            "qdd_max",
+            "joint move: acceleration limit, one or per joint",
+        ),
     },
     "robot": {
         "urdf": KeySpec("string", "", "urdf", "path of a URDF file (relative to the config)"),
@@ -98,6 +112,11 @@ SCHEMA: dict[str, dict[str, KeySpec]] = {
     "limits": {
         "effort": KeySpec(
             "numbers", "N·m or N", "effort_limits", "effort limit per joint; default: URDF"
+        ),
+    },
+    "trajectory": {
+        "file": KeySpec(
+            "string", "", "trajectory_file", "CSV of t_s and joint columns, instead of [path]"
         ),
     },
 }

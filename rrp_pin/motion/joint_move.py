@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -92,6 +93,7 @@ class JointMove(Timeline):
         Rest [s] at each via point.
     """
 
+    kind: ClassVar[str] = "joint"
     segments: tuple[JointSegment, ...]
     qd_max: Array
     qdd_max: Array

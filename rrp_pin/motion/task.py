@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -74,6 +75,7 @@ class Task(Timeline):
         Rest [s] at each via point.
     """
 
+    kind: ClassVar[str] = "line"
     segments: tuple[Segment, ...]
     dwell_s: float = 0.0
 

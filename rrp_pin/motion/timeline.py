@@ -4,12 +4,13 @@ What a [`Task`][rrp_pin.Task] (straight tip segments) and a
 [`JointMove`][rrp_pin.motion.joint_move.JointMove] (straight joint-space segments) share:
 which segment a time belongs to (a time at a boundary to the segment that starts there,
 the last one also covering the end), the time within it snapped to its switch times, its
-profile's values there, and the sample times (``k / rate`` plus every segment's start,
-t1, t2 and end).
+profile's values there, the sample times (``k / rate`` plus every segment's start, t1, t2
+and end) and the fine grid the motors' time integrals use.
 """
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Sequence
 from typing import Protocol
 
@@ -58,13 +59,22 @@ class TimedSegment:
 
 
 class Timeline:
-    """Mixin: needs ``segments`` (`Timed`, in order) and ``_what`` (its name in messages)."""
+    """Mixin: needs ``segments`` (`Timed`), ``dwell_s`` and ``_what`` (its name in messages).
+
+    ``segments`` in order, ``dwell_s`` the rest [s] between two of them.
+    """
 
     segments: Sequence[Timed]
+    dwell_s: float
 
     @property
     def _what(self) -> str:
         return "move"
+
+    @property
+    def start_s(self) -> float:
+        """Time [s] at which the move starts: 0, times are from its start."""
+        return 0.0
 
     @property
     def duration_s(self) -> float:
@@ -157,3 +167,34 @@ class Timeline:
             max_samples=max_samples,
             what=self._what,
         )
+
+    def fine_grid(self, *, per_phase: int = 33, side_s: float = 1e-6) -> tuple[Array, Array]:
+        """Times [s] that resolve the motion, and quadrature weights [s] for time integrals.
+
+        Each acceleration, cruise and deceleration phase of every segment gets
+        ``per_phase`` (odd) evenly spaced times from ``side_s`` after its start to
+        ``side_s`` before its end, so both sides of each jump of the acceleration are
+        there, with Simpson's weights (the motion is smooth inside a phase); each rest gets
+        two times; the short gaps between them, and 0 and T, get the trapezoid rule.
+        ``sum(w * f(t))`` is then ``∫ f dt`` over the motion.
+        """
+        count = per_phase + 1 - per_phase % 2
+        simpson = np.ones(count)
+        simpson[1:-1:2], simpson[2:-1:2] = 4.0, 2.0
+        pieces: list[tuple[Array, Array]] = []
+        for k, segment in enumerate(self.segments):
+            for start, end in itertools.pairwise(segment.switch_times_s):
+                if end - start > 2 * side_s:
+                    t = np.linspace(start + side_s, end - side_s, count)
+                    pieces.append((t, simpson * (t[1] - t[0]) / 3.0))
+            if k + 1 < len(self.segments) and self.dwell_s > 2 * side_s:
+                t = np.array([segment.end_s + side_s, self.segments[k + 1].start_s - side_s])
+                pieces.append((t, np.full(2, 0.5 * (t[1] - t[0]))))
+        times = np.concatenate([[0.0], *(t for t, _ in pieces), [self.duration_s]])
+        weights = np.concatenate([[0.0], *(w for _, w in pieces), [0.0]])
+        edges = np.cumsum([1, *(len(t) for t, _ in pieces)])  # first index of each next piece
+        for i in edges:  # the trapezoid over the gap before each piece and before T
+            gap = 0.5 * (times[i] - times[i - 1])
+            weights[i - 1] += gap
+            weights[i] += gap
+        return times, weights

@@ -19,13 +19,16 @@ known).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import CubicSpline
 
 from rrp_pin._validate import as_real_array
 from rrp_pin.errors import InvalidValueError
+
+if TYPE_CHECKING:
+    from scipy.interpolate import CubicSpline
 
 __all__ = ["MIN_ROWS", "MIN_SPLINE_ROWS", "Trajectory"]
 
@@ -74,6 +77,9 @@ class Trajectory:
         offending row (and column).
     """
 
+    kind: ClassVar[str] = "trajectory"
+    segments: ClassVar[tuple[()]] = ()
+    dwell_s: ClassVar[float] = 0.0
     t_s: Array
     q: Array
     qd: Array
@@ -92,6 +98,8 @@ class Trajectory:
         qd: ArrayLike | None = None,
         qdd: ArrayLike | None = None,
     ) -> None:
+        from scipy.interpolate import CubicSpline  # imported when used: it is a heavy import
+
         t = _times(t_s)
         q_rows = _rows("q", q, len(t), "joint value [rad or m]")
         n = q_rows.shape[1]
@@ -162,9 +170,36 @@ class Trajectory:
         """Time span T [s] from the first row to the last."""
         return self.end_s - self.start_s
 
-    def sample_times(self) -> Array:
-        """Its rows' times [s], shape ``(N,)`` (a copy)."""
+    @property
+    def switch_times_s(self) -> Array:
+        """Its first and last rows' times [s]: a trajectory has no segments."""
+        return np.array([self.start_s, self.end_s])
+
+    def sample_times(self, rate_hz: float | None = None) -> Array:
+        """Its rows' times [s], shape ``(N,)`` (a copy): its rows are its samples.
+
+        Parameters
+        ----------
+        rate_hz
+            Not used: a trajectory is sampled at its rows whatever the rate.
+        """
         return self.t_s.copy()
+
+    def segment_index(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> NDArray[np.int64]:
+        """0 for every time: a trajectory is one segment."""
+        return np.zeros(np.shape(t_s), dtype=np.int64)
+
+    def fine_grid(self) -> tuple[Array, Array]:
+        """Its rows' times [s] and the trapezoid rule's weights [s] over them.
+
+        ``sum(w * f(t))`` is then ``∫ f dt`` from the first row to the last; the rows are
+        what is known of the motion, so the integrals of the motors use them alone.
+        """
+        gaps = np.diff(self.t_s)
+        weights = np.zeros(len(self.t_s))
+        weights[:-1] += 0.5 * gaps
+        weights[1:] += 0.5 * gaps
+        return self.t_s.copy(), weights
 
     def positions(self, t_s: ArrayLike, *, snap_tol_s: float = 1e-9) -> Array:
         """Joint values [rad or m] at times ``t_s`` [s], shape ``t_s.shape + (n,)``.

@@ -155,7 +155,7 @@ def mark_switch_times(axes: list[Axes], analysis: Analysis) -> None:
                 color="0.2",
             )
     axes[-1].set_xlabel("time t (s)")
-    axes[-1].set_xlim(0.0, task.duration_s)
+    axes[-1].set_xlim(task.start_s, task.start_s + task.duration_s)
 
 
 def _vertical_lines(ax: Axes, times_s: list[float], *, gid: str, **style: object) -> None:

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from rrp_pin.analysis.describe import ROUNDING_SI, effort_scale, effort_symbol
+from rrp_pin.analysis.motion_view import view_of
 from rrp_pin.analysis.result import Analysis
 from rrp_pin.outputs.figure_parts import Figures, mark_switch_times, plotted
 from rrp_pin.outputs.motion_plots import capacity_figure, dynamics_figure, speeds_figure
@@ -77,7 +78,6 @@ PLOT_FILES = {key: spec.file for key, spec in FIGURES.items()}
 """File name of each figure in the output folder."""
 
 _CONVENTION = "holding efforts: what each actuator applies to keep the arm at rest"
-_DENSE_POINTS = 400
 _MAX_MARKED_SAMPLES = 60  # more samples than this are drawn as a plain line
 
 
@@ -128,39 +128,23 @@ def _vector_text(values: tuple[float, float, float], unit: str) -> str:
 
 
 def _profile_figure(analysis: Analysis, figures: Figures) -> Figure:
-    task = analysis.task
-    dense = np.linspace(0.0, task.duration_s, _DENSE_POINTS)
-    dense = np.unique(np.concatenate([dense, task.switch_times_s]))
+    profile = view_of(analysis).profile(analysis)
     figure, axes = figures.new(3)
     rows = (
-        ("acceleration", task.acceleration, "a (mm/s²)"),
-        ("velocity", task.velocity, "v (mm/s)"),
-        ("displacement", task.distance, "s (mm)"),
+        ("acceleration", profile.acceleration, "a (mm/s²)"),
+        ("velocity", profile.velocity, "v (mm/s)"),
+        ("displacement", profile.distance, "s (mm)"),
     )
     size = 3 if len(analysis.t_s) <= _MAX_MARKED_SAMPLES else 1
     t = analysis.t_s[plotted(analysis)]
     for ax, (name, function, label) in zip(axes, rows, strict=True):
-        curve = ax.plot(dense, 1e3 * function(dense), linewidth=1.4)[0]
+        curve = ax.plot(profile.times_s, 1e3 * function(profile.times_s), linewidth=1.4)[0]
         curve.set_gid(f"profile/{name}")
         dots = ax.plot(t, 1e3 * function(t), "o", markersize=size)[0]
         dots.set_gid(f"profile/{name}/samples")
         ax.set_ylabel(label)
     mark_switch_times(axes, analysis)
-    limits = (
-        f"v_max = {1e3 * task.segments[0].profile.v_max_mps:.4g} mm/s, "
-        f"a_max = {1e3 * task.segments[0].profile.a_max_mps2:.4g} mm/s², "
-        f"T = {task.duration_s:.3f} s"
-    )
-    if len(task.segments) == 1:
-        profile = task.segments[0].profile
-        shape = "triangular" if profile.is_triangular else "trapezoidal"
-        title = f"Time-optimal {shape} profile along the path: {1e3 * task.length_m:.4g} mm"
-    else:
-        title = (
-            f"Time-optimal profile of each of {len(task.segments)} moves: "
-            f"{1e3 * task.length_m:.4g} mm, {task.dwell_s:g} s rest (shaded) at each via point"
-        )
-    figure.suptitle(f"{title}\n{limits}", fontsize=10)
+    figure.suptitle(f"{profile.title}\n{profile.limits}", fontsize=10)
     return figure
 
 

@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from rrp_pin.analysis.motion_view import view_of
 from rrp_pin.analysis.polytope import ForcePolytope
 from rrp_pin.analysis.result import Analysis
 from rrp_pin.errors import RenderError
@@ -297,8 +298,8 @@ class _Scene:
             (joint, node, mass) for (joint, _, mass), node in zip(masses, nodes, strict=True)
         ]
         self.points_m = self.extent_points()  # the camera frames these too
-        longest = max(s.path.length_m for s in analysis.task.segments)
-        self.size_m = max(longest, float(np.ptp(self.points_m, axis=0).max()))
+        self.path = view_of(analysis).drawing(analysis)
+        self.size_m = max(self.path.longest_m, float(np.ptp(self.points_m, axis=0).max()))
         force = np.array(analysis.case.force_world)
         norm = float(np.linalg.norm(force))
         self.force_length_m = 0.45 * self.size_m
@@ -326,13 +327,17 @@ class _Scene:
         viewer["/Background"].set_property("top_color", [1.0, 1.0, 1.0])
         viewer["/Background"].set_property("bottom_color", [0.82, 0.84, 0.87])
         viewer["world_frame"].set_object(mg.triad(0.5 * size))
-        for segment in self.analysis.task.segments:
-            path = segment.path
-            tube = viewer[f"path/tube_{segment.number}"]
-            tube.set_object(mg.Cylinder(path.length_m, 0.006 * size), material(_PATH_COLOR))
-            middle = 0.5 * (path.start_m + path.end_m)
-            tube.set_transform(pose(y_to(path.end_m - path.start_m), middle))
-        for k, point in enumerate(self.analysis.task.points_m):
+        for number, (start, end) in enumerate(self.path.tubes, 1):
+            tube = viewer[f"path/tube_{number}"]
+            length = float(np.linalg.norm(end - start))
+            tube.set_object(mg.Cylinder(length, 0.006 * size), material(_PATH_COLOR))
+            tube.set_transform(pose(y_to(end - start), 0.5 * (start + end)))
+        if self.path.polyline is not None:
+            line = mg.PointsGeometry(np.ascontiguousarray(self.path.polyline.T, dtype=np.float32))
+            viewer["path/line"].set_object(
+                mg.Line(line, mg.LineBasicMaterial(color=_PATH_COLOR, linewidth=2))
+            )
+        for k, point in enumerate(self.path.points):
             viewer[f"path/point_{k}"].set_object(mg.Sphere(0.015 * size), material(_PATH_COLOR))
             viewer[f"path/point_{k}"].set_transform(pose(np.eye(3), point))
         self.capability.draw(viewer)

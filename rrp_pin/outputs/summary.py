@@ -4,8 +4,10 @@ One JSON object (CONTRACT's schema): ``"case"`` (the inputs in SI, in the config
 so that the file's case can be run again), ``"joints"`` (names in column order),
 ``"peaks"`` (``{part: {joint: {"value", "time_s"}}}``, the signed value at the largest
 magnitude and its first time), ``"files"`` (the names written), ``"effort_limits"``
-(per joint, in use for the sizing; ``null`` for none), ``"task"`` (its duration, the
-rest at each via point and its segments: end points, length and times),
+(per joint, in use for the sizing; ``null`` for none), ``"task"`` (the motion: a
+line's duration, rest at each via point and segments, with their end points, lengths and
+times; a joint move's or a trajectory's data with its ``"kind"``:
+`rrp_pin.analysis.motion_view`),
 ``"quasi_static"`` (the verdict: each joint's share and the 1 % speed-up), ``"motors"``
 (what each motor must deliver), ``"capacity"`` (the weakest force capabilities),
 ``"tip_frame"``, ``"orientation"`` (whether the tool's orientation was held, and the
@@ -27,9 +29,9 @@ import numpy as np
 
 from rrp_pin.analysis.columns import DYNAMIC_PARTS, PARTS
 from rrp_pin.analysis.describe import round_off
+from rrp_pin.analysis.motion_view import view_of
 from rrp_pin.analysis.result import Analysis
 from rrp_pin.config.parse import case_as_config
-from rrp_pin.motion.task import Task
 
 __all__ = [
     "SUMMARY_JSON",
@@ -41,7 +43,6 @@ __all__ = [
     "sizing_data",
     "summary_data",
     "summary_json",
-    "task_data",
     "tip_frame",
 ]
 
@@ -73,7 +74,7 @@ def summary_data(analysis: Analysis, files: Sequence[str]) -> dict[str, object]:
             name: float(limit) if math.isfinite(limit) else None
             for name, limit in zip(analysis.joint_names, limits, strict=True)
         },
-        "task": task_data(analysis.task),
+        "task": view_of(analysis).data(analysis),
         "quasi_static": quasi_static_data(analysis),
         "motors": motor_data(analysis),
         "capacity": capacity_data(analysis),
@@ -223,38 +224,6 @@ def motor_data(analysis: Analysis) -> dict[str, dict[str, float | None]]:
     return {
         name: {key: _number(getattr(motors, key)[j]) for key in keys}
         for j, name in enumerate(analysis.joint_names)
-    }
-
-
-def task_data(task: Task) -> dict[str, object]:
-    """The task as JSON-ready data: duration [s], rest [s], length [m] and its segments.
-
-    Each segment has its ``number`` (1 for the first), ``from_m`` and ``to_m`` [m],
-    ``length_m``, the task times [s] ``start_s``, ``t1_s``, ``t2_s`` and ``end_s``,
-    ``duration_s`` and ``peak_speed_mps``.
-    """
-    segments = []
-    for segment in task.segments:
-        start, t1, t2, end = segment.switch_times_s
-        segments.append(
-            {
-                "number": segment.number,
-                "from_m": round_off(segment.path.start_m).tolist(),
-                "to_m": round_off(segment.path.end_m).tolist(),
-                "length_m": segment.path.length_m,
-                "start_s": start,
-                "t1_s": t1,
-                "t2_s": t2,
-                "end_s": end,
-                "duration_s": segment.profile.duration_s,
-                "peak_speed_mps": segment.profile.v_peak_mps,
-            }
-        )
-    return {
-        "duration_s": task.duration_s,
-        "dwell_s": task.dwell_s,
-        "length_m": task.length_m,
-        "segments": segments,
     }
 
 

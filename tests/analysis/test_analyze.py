@@ -319,10 +319,8 @@ def test_a_robot_task_is_tracked_through_every_point():
 
 
 def test_the_fine_grid_integrates_every_phase_exactly_for_cubics(task_analysis):
-    from rrp_pin.analysis.analyze import fine_grid
-
     task = task_analysis.task
-    t, w = fine_grid(task)
+    t, w = task.fine_grid()
     assert t[0] == 0.0
     assert t[-1] == task.duration_s
     assert np.all(np.diff(t) > 0)
@@ -333,7 +331,7 @@ def test_the_fine_grid_integrates_every_phase_exactly_for_cubics(task_analysis):
     assert np.sum(resting) == 4  # two times a rest: the efforts are constant there
     # Simpson is exact for cubics inside each phase; the gaps of 2e-6 s cost O(1e-12).
     moving = rrp_pin.Task.through(task.points_m, 0.016, 0.0375)  # the same, no rests
-    t, w = fine_grid(moving)
+    t, w = moving.fine_grid()
     assert w @ t**3 == pytest.approx(moving.duration_s**4 / 4, rel=1e-9)
     for switch in moving.switch_times_s[1:-1]:  # both sides of every jump
         assert np.any(np.isclose(t, switch - 1e-6, atol=1e-12, rtol=0))

@@ -7,6 +7,7 @@ import pytest
 from independent import ONE_LINK
 
 import rrp_pin
+from rrp_pin.analysis.route import TipRoute
 from rrp_pin.analysis.sizing import size_actuators
 from rrp_pin.robot.robot import RobotSpec, load_robot
 
@@ -42,7 +43,7 @@ def _analysis(
     return rrp_pin.Analysis(
         case=case,
         arm=robot,
-        task=case.task(),
+        route=TipRoute(case.task()),
         joint_names=robot.joint_names,
         prismatic=robot.prismatic,
         t_s=np.arange(12.0),

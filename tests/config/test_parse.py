@@ -61,8 +61,61 @@ def test_every_key_reaches_the_case():
     assert case.payload_mass_kg == 1.5
     assert case.payload_com_m == (0.0, 0.0, 0.02)
     assert case.payload_inertia_kgm2 == (0.002, 0.002, 0.001, 0.0, 0.0, 0.0)
-    assert sum(len(keys) for keys in SCHEMA.values()) == 29  # [robot], [path] move, orientation:
-    # their own tests
+    assert sum(len(keys) for keys in SCHEMA.values()) == 35  # [robot], [path] move, orientation,
+    # the joint moves' and the trajectories' keys: their own tests
+
+
+def test_a_joint_moves_keys_reach_the_case_and_a_trajectorys_file_is_the_configs_neighbour():
+    case = parse_config(
+        {
+            "path": {"kind": "joint", "q_end": [0.1, 0.2, 0.11], "via_q": [[0, 0.1, 0.12]]},
+            "profile": {"qd_max": 0.5, "qdd_max": [1, 2, 0.5], "dwell": 0.1},
+        }
+    )
+    assert (case.kind, case.q_end, case.via_q) == ("joint", (0.1, 0.2, 0.11), ((0.0, 0.1, 0.12),))
+    assert (case.qd_max, case.qdd_max, case.dwell_s) == (0.5, (1.0, 2.0, 0.5), 0.1)
+    assert parse_config(case_as_config(case)) == case
+    case = parse_config({"trajectory": {"file": "traj.csv"}}, "/data/cases/c.toml")
+    assert (case.kind, case.trajectory_file) == ("trajectory", "/data/cases/traj.csv")
+    assert parse_config(case_as_config(case)) == case
+
+
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        (
+            {"path": {"kind": "joint", "q_end": [0, 0, 0.1], "end": [0.1, 0, 0.1]}},
+            "[path] end = (0.1, 0.0, 0.1): expected none for a joint move (end is a tip point",
+        ),
+        ({"path": {"kind": "joint"}}, "[path] q_end = None: expected the joint values"),
+        (
+            {"path": {"q_end": [0, 0, 0.1]}},
+            '[path] q_end = (0.0, 0.0, 0.1): expected none for a line ([path] kind = "line") '
+            '(q_end is for a joint move: set [path] kind = "joint")',
+        ),
+        ({"path": {"kind": "circle"}}, '[path] kind = \'circle\': expected "line", "joint"'),
+        ({"path": {"kind": "trajectory"}}, 'expected "line" or "joint" (a trajectory comes'),
+        (
+            {"path": {"kind": "joint", "q_end": [0, 0, 0.1], "orientation": "hold"}},
+            "[path] orientation = 'hold': expected \"free\" (or none) for a joint move",
+        ),
+        (
+            {"path": {"kind": "joint", "q_end": [0, 0, 0.1], "via_q": [0, 1]}},
+            "one point is written [[q1, q2, ...]], with two brackets",
+        ),
+        ({"profile": {"qd_max": [1, "2"]}}, "[profile] qd_max = [1, '2']: expected a number"),
+        (
+            {"path": {"kind": "joint", "q_end": [0, 0, 0.1]}, "profile": {"qd_max": -1}},
+            "[profile] qd_max = -1.0: expected a positive",
+        ),
+        ({"trajectory": {"file": "t.csv"}, "path": {}}, "both [path] and [trajectory]"),
+        ({"trajectory": {}}, "[trajectory] has no file; add [trajectory] file"),
+    ],
+)
+def test_joint_moves_and_trajectories_refuse_the_keys_of_other_motions(data, message):
+    with pytest.raises(rrp_pin.RRPError) as error:
+        parse_config(data, "c.toml")
+    assert message in str(error.value), str(error.value)
 
 
 def test_start_defaults_to_the_configured_home_and_end_to_the_seed_move():
@@ -79,7 +132,7 @@ def test_start_defaults_to_the_configured_home_and_end_to_the_seed_move():
             {"arms": {}},
             rrp_pin.ConfigError,
             r"c.toml: unknown table \[arms\]; did you mean 'arm'\? "
-            r"valid tables: arm, load, path, profile, robot, limits$",
+            r"valid tables: arm, load, path, profile, robot, limits, trajectory$",
         ),
         (
             {"arm": {"s3max": 1}},

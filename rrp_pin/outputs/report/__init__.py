@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 from rrp_pin.analysis._markdown import fixed, inert, name, table, vec
 from rrp_pin.analysis.describe import effort_decimals, effort_symbol, peak_values, round_off, when
+from rrp_pin.analysis.motion_view import view_of
 from rrp_pin.analysis.result import Analysis
 from rrp_pin.outputs.equations_page import equations_section
 from rrp_pin.outputs.plots import FIGURES
@@ -61,7 +62,7 @@ class ReportFiles:
 
 
 def _case_section(analysis: Analysis) -> list[str]:
-    case, task = analysis.case, analysis.task
+    case = analysis.case
     arm, form = case.arm, analysis.arm.closed_form
     rows = form.parameter_rows()
     title = form.title()
@@ -73,8 +74,8 @@ def _case_section(analysis: Analysis) -> list[str]:
             ("joints", ", ".join(map(name, analysis.joint_names)), ""),
             ("locked joints", ", ".join(map(name, arm.locked_joints)) or "none", ""),
         ]
-        title = f"Robot {name(arm.name)}, {form.method}"
-    points = task.points_m
+        method = form.method if case.kind == "line" else "joints as the motion gives them"
+        title = f"Robot {name(arm.name)}, {method}"
     rows += [
         ("tip force F (world axes, on the arm)", vec(case.force_world), "N"),
         *(
@@ -96,31 +97,9 @@ def _case_section(analysis: Analysis) -> list[str]:
             else []
         ),
         ("gravity g", vec(case.gravity_world), "m/s²"),
-        ("path start P0", vec(round_off(points[0]), 1e3), "mm"),
-        *((f"via point P{k}", vec(round_off(p), 1e3), "mm") for k, p in enumerate(points[1:-1], 1)),
-        (f"path end P{len(points) - 1}", vec(round_off(points[-1]), 1e3), "mm"),
-        ("path length", f"{1e3 * task.length_m:.6g}", "mm"),
-        ("v_max, a_max", f"{1e3 * case.v_max_mps:.6g}, {1e3 * case.a_max_mps2:.6g}", "mm/s, mm/s²"),
     ]
-    if len(task.segments) == 1:
-        profile = task.segments[0].profile
-        rows.append(
-            ("t1, t2, T", f"{profile.t1_s:.6g}, {profile.t2_s:.6g}, {profile.duration_s:.6g}", "s")
-        )
-        shape = "triangular" if profile.is_triangular else "trapezoidal"
-        motion = f"a time-optimal {shape} profile along a straight path"
-        switches = "t1, t2, T"
-    else:
-        rows += [
-            ("rest at each via point", f"{task.dwell_s:.6g}", "s"),
-            ("task duration T", f"{task.duration_s:.6g}", "s"),
-        ]
-        motion = (
-            f"{len(task.segments)} straight moves, each with its own time-optimal profile, "
-            "the tip at rest at each via point (see Segments)"
-        )
-        switches = "every segment's start, t1, t2 and end"
-    rows.append(("samples", f"{len(analysis.t_s)} at {case.rate_hz:g} Hz, plus {switches}", ""))
+    motion_rows, motion = view_of(analysis).case_rows(analysis)
+    rows += motion_rows
     deviation = float(round_off(analysis.orientation_deviation_rad))
     if analysis.orientation_held:
         held = f"{deviation:.2g} rad" if deviation else "round-off (under 1e-9 rad)"
@@ -138,35 +117,7 @@ def _case_section(analysis: Analysis) -> list[str]:
 
 
 def _segments_section(analysis: Analysis) -> list[str]:
-    rows = []
-    for segment in analysis.task.segments:
-        path, profile, start = segment.path, segment.profile, segment.start_s
-        rows.append(
-            [
-                segment.number,
-                vec(round_off(path.start_m), 1e3),
-                vec(round_off(path.end_m), 1e3),
-                f"{1e3 * path.length_m:.6g}",
-                f"{start:.4f}",
-                f"{start + profile.t1_s:.4f}",
-                f"{start + profile.t2_s:.4f}",
-                f"{segment.end_s:.4f}",
-                f"{profile.duration_s:.4f}",
-                f"{1e3 * profile.v_peak_mps:.4g}",
-                "triangular" if profile.is_triangular else "trapezoidal",
-            ]
-        )
-    header = ["segment", "from (mm)", "to (mm)", "length (mm)", "start (s)", "t1 (s)"]
-    header += ["t2 (s)", "end (s)", "duration (s)", "peak speed (mm/s)", "profile"]
-    rest = analysis.task.dwell_s
-    note = f" and rests {rest:g} s at each via point" if len(rows) > 1 else ""
-    return [
-        "## Segments",
-        "",
-        f"Each segment starts and ends at rest{note}; times are from the start of the task.",
-        "",
-        *table(header, rows),
-    ]
+    return view_of(analysis).segments_section(analysis)
 
 
 def _warnings_section(analysis: Analysis) -> list[str]:
@@ -279,8 +230,7 @@ def report_markdown(
         shown after the sign convention; none when omitted.
     """
     files = files or ReportFiles()
-    moves = len(analysis.task.segments)
-    where = "a straight path" if moves == 1 else f"a task of {moves} straight moves"
+    where = view_of(analysis).where(analysis)
     lines = [
         f"# Quasi-static holding efforts of the {_arm_name(analysis)} along {where}",
         "",
