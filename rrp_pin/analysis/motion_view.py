@@ -338,7 +338,9 @@ class _JointView:
     def drawing(self, analysis: Analysis) -> PathDrawing:
         """The tip's path through the samples as a line, its ends as points."""
         step = max(1, -(-len(analysis.t_s) // _MAX_LINE_POINTS))
-        line = np.vstack([analysis.p_m[::step], analysis.p_m[-1:]])
+        line = analysis.p_m[::step]
+        if (len(analysis.p_m) - 1) % step:
+            line = np.vstack([line, analysis.p_m[-1:]])
         return PathDrawing([], self._marked(analysis), line)
 
     def _marked(self, analysis: Analysis) -> Array:

@@ -267,3 +267,15 @@ def test_a_payload_is_drawn_at_its_centre_and_the_links_markers_stay_their_own(s
         np.testing.assert_allclose(
             transforms[f"/meshcat/com/{link}"], bare[f"/meshcat/com/{link}"], atol=1e-12
         )
+
+
+def test_a_trajectorys_tip_path_is_drawn_as_a_line_through_its_samples(seed_arm):
+    t = np.linspace(0.0, 1.0, 41)
+    q = np.column_stack([0.3 * t, 0.2 * np.sin(t), np.full_like(t, 0.1)])
+    analysis = rrp_pin.analyze_trajectory(seed_arm, t, q)
+    objects = _objects(_commands(scene_html(analysis)))
+    assert not any("/path/tube" in path for path in objects)
+    line = objects["/meshcat/path/line"]["geometries"][0]
+    points = np.frombuffer(line["data"]["attributes"]["position"]["array"].data, dtype=np.float32)
+    expected = np.array([seed_arm.fk(row) for row in q], dtype=np.float32)
+    np.testing.assert_allclose(points.reshape(-1, 3), expected, atol=1e-7)
