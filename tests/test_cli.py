@@ -235,12 +235,12 @@ BAD_INPUTS = {
     "unknown table": (
         "[lod]\nforce = [1, 2, 3]\n",
         "case.toml: unknown table [lod]; did you mean 'load'? valid tables: arm, load, path, "
-        "profile, robot, limits",
+        "profile, robot, limits, trajectory",
     ),
     "unknown key": (
         "[profile]\nvmax = 0.1\n",
         "case.toml: unknown key 'vmax' in [profile]; did you mean 'v_max'? valid keys in "
-        "[profile]: v_max, a_max, rate, dwell",
+        "[profile]: v_max, a_max, rate, dwell, qd_max, qdd_max",
     ),
     "unknown key, nothing close": (
         "[arm]\nmass = 1\n",

@@ -129,7 +129,7 @@ def test_a_long_value_or_key_gives_a_short_line(tmp_path):
         parse_config({"t" * 100_000: {}}, "c.toml")
     assert str(info.value) == (
         f"c.toml: unknown table [{'t' * 76}...]; valid tables: arm, load, path, profile, robot, "
-        "limits"
+        "limits, trajectory"
     )
 
 
