@@ -34,6 +34,7 @@ CASES = {
     "task": EXAMPLES / "task.toml",
     "ur5": EXAMPLES / "ur5.toml",
     "panda": EXAMPLES / "panda.toml",
+    "joint_move": EXAMPLES / "joint_move.toml",
     "offset_moment": RECORDED / "offset_moment.toml",
 }
 """Case name -> its config (``None``: the seed case, no ``--config``)."""
