@@ -119,7 +119,7 @@ class Analysis:
         [`fine`][rrp_pin.analysis.result.Analysis.fine].
     time_weights
         Quadrature weights [s] of the samples, ``∫ f dt = sum(w f)``, when they are a
-        fine grid ([`Timeline.fine_grid`][rrp_pin.motion.timeline.Timeline.fine_grid]).
+        fine grid ([`Task.fine_grid`][rrp_pin.motion.task.Task.fine_grid] and its kin).
     """
 
     case: Case
