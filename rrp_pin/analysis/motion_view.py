@@ -138,9 +138,21 @@ def _shape(triangular: bool) -> str:
     return "triangular" if triangular else "trapezoidal"
 
 
-def _samples_row(analysis: Analysis, switches: str) -> Row:
-    rate = analysis.case.rate_hz
-    return ("samples", f"{len(analysis.t_s)} at {rate:g} Hz, plus {switches}", "")
+def _timing_rows(analysis: Analysis, duration_name: str) -> list[Row]:
+    """A line's or a joint move's times: one segment's t1, t2, T, or the rest and T; samples."""
+    motion = analysis.task
+    if len(motion.segments) == 1:
+        profile = motion.segments[0].profile
+        times = f"{profile.t1_s:.6g}, {profile.t2_s:.6g}, {profile.duration_s:.6g}"
+        rows, switches = [("t1, t2, T", times, "s")], "t1, t2, T"
+    else:
+        rows = [
+            ("rest at each via point", f"{motion.dwell_s:.6g}", "s"),
+            (duration_name, f"{motion.duration_s:.6g}", "s"),
+        ]
+        switches = "every segment's start, t1, t2 and end"
+    samples = f"{len(analysis.t_s)} at {analysis.case.rate_hz:g} Hz, plus {switches}"
+    return [*rows, ("samples", samples, "")]
 
 
 def _from_samples(analysis: Analysis, values: Array) -> Callable[[Array], Array]:
@@ -195,29 +207,14 @@ class LineView:
                 "mm/s, mm/s²",
             ),
         ]
+        rows += _timing_rows(analysis, "task duration T")
         if len(task.segments) == 1:
-            profile = task.segments[0].profile
-            rows.append(
-                (
-                    "t1, t2, T",
-                    f"{profile.t1_s:.6g}, {profile.t2_s:.6g}, {profile.duration_s:.6g}",
-                    "s",
-                )
-            )
-            motion = f"a time-optimal {_shape(profile.is_triangular)} profile along a straight path"
-            switches = "t1, t2, T"
-        else:
-            rows += [
-                ("rest at each via point", f"{task.dwell_s:.6g}", "s"),
-                ("task duration T", f"{task.duration_s:.6g}", "s"),
-            ]
-            motion = (
-                f"{len(task.segments)} straight moves, each with its own time-optimal profile, "
-                "the tip at rest at each via point (see Segments)"
-            )
-            switches = "every segment's start, t1, t2 and end"
-        rows.append(_samples_row(analysis, switches))
-        return rows, motion
+            shape = _shape(task.segments[0].profile.is_triangular)
+            return rows, f"a time-optimal {shape} profile along a straight path"
+        return rows, (
+            f"{len(task.segments)} straight moves, each with its own time-optimal profile, "
+            "the tip at rest at each via point (see Segments)"
+        )
 
     def segments_section(self, analysis: Analysis) -> list[str]:
         """Each segment's ends, length, times, peak speed and profile."""
@@ -386,32 +383,16 @@ class JointMoveView(_JointView):
             ("qdd_max per joint", _joints(move.qdd_max), "rad/s² or m/s²"),
             ("tip path length (trapezoid rule over the samples)", self._length_mm(analysis), "mm"),
         ]
+        rows += _timing_rows(analysis, "move duration T")
         if len(move.segments) == 1:
-            profile = move.segments[0].profile
-            rows.append(
-                (
-                    "t1, t2, T",
-                    f"{profile.t1_s:.6g}, {profile.t2_s:.6g}, {profile.duration_s:.6g}",
-                    "s",
-                )
+            shape = _shape(move.segments[0].profile.is_triangular)
+            return rows, (
+                f"a straight move in joint space, every joint on one time-optimal {shape} profile"
             )
-            motion = (
-                f"a straight move in joint space, every joint on one time-optimal "
-                f"{_shape(profile.is_triangular)} profile"
-            )
-            switches = "t1, t2, T"
-        else:
-            rows += [
-                ("rest at each via point", f"{move.dwell_s:.6g}", "s"),
-                ("move duration T", f"{move.duration_s:.6g}", "s"),
-            ]
-            motion = (
-                f"{len(move.segments)} straight moves in joint space, every joint on one "
-                "time-optimal profile per move, at rest at each via point (see Segments)"
-            )
-            switches = "every segment's start, t1, t2 and end"
-        rows.append(_samples_row(analysis, switches))
-        return rows, motion
+        return rows, (
+            f"{len(move.segments)} straight moves in joint space, every joint on one "
+            "time-optimal profile per move, at rest at each via point (see Segments)"
+        )
 
     def segments_section(self, analysis: Analysis) -> list[str]:
         """Each segment's joint points, times and profile."""
