@@ -22,7 +22,6 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from rrp_pin.analysis.limit_warnings import position_warnings
 from rrp_pin.analysis.result import Analysis
 from rrp_pin.analysis.route import JointRoute, Route, TipRoute
 from rrp_pin.config.case import Case
@@ -209,15 +208,12 @@ def _trajectory_samples(case: Case, robot: Robot, trajectory: Trajectory) -> Ana
 def _joint_samples(case: Case, robot: Robot, route: JointRoute) -> Analysis:
     """The analysis of a joint move or a trajectory: the tip is where the joints put it."""
     motion: JointMotion = route.motion
-    t = motion.sample_times(case.rate_hz)
-    q = motion.positions(t)
-    warnings = position_warnings(robot.joint_names, robot.prismatic, t, q, robot.bounds)
 
     def joints(times: Array) -> tuple[Array, Array]:
         q = motion.positions(times)
         return q, robot.fk(q).reshape(len(times), 3)
 
-    return _samples(case, robot, route, joints, warnings, False)
+    return _samples(case, robot, route, joints, (), False)
 
 
 def _samples(

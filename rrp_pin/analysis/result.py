@@ -307,6 +307,7 @@ class Analysis:
         skip = self.route.speed_warned(self)  # the path's own warnings say it
         limits = np.asarray(self.arm.model.velocityLimit, dtype=float)
         return (
+            *self.route.limit_warnings(self),
             *self.path_warnings,
             *velocity_warnings(
                 self.joint_names,

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from rrp_pin.analysis.limit_warnings import SPEED_FIX
+from rrp_pin.analysis.limit_warnings import SPEED_FIX, position_warnings
 from rrp_pin.motion.motion import JointMotion, Motion
 from rrp_pin.motion.task import Task
 
@@ -54,6 +54,9 @@ class Route(Protocol):
 
     def speed_warned(self, analysis: Analysis) -> tuple[str, ...]:
         """Joints whose speed the path's own warnings already cover."""
+
+    def limit_warnings(self, analysis: Analysis) -> tuple[str, ...]:
+        """Warnings about joints the motion itself takes past their URDF position limits."""
 
 
 @dataclass(frozen=True)
@@ -94,6 +97,13 @@ class TipRoute:
     def speed_warned(self, analysis: Analysis) -> tuple[str, ...]:
         """The closed form's own (the RRP arm's theta1 warning)."""
         return analysis.arm.closed_form.speed_warned
+
+    def limit_warnings(self, analysis: Analysis) -> tuple[str, ...]:
+        """None: along a line the joints stay within them.
+
+        The tracker clips every step to them; the RRP arm refuses a point out of reach.
+        """
+        return ()
 
 
 @dataclass(frozen=True)
@@ -136,3 +146,10 @@ class JointRoute:
     def speed_warned(self, analysis: Analysis) -> tuple[str, ...]:
         """None: the velocity limits' warnings cover every joint."""
         return ()
+
+    def limit_warnings(self, analysis: Analysis) -> tuple[str, ...]:
+        """One per joint the motion takes outside its URDF limits, at the samples."""
+        arm = analysis.arm
+        return position_warnings(
+            analysis.joint_names, analysis.prismatic, analysis.t_s, analysis.q, arm.bounds
+        )

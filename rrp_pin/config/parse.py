@@ -431,13 +431,13 @@ def case_as_config(case: Case, task: Motion | None = None) -> dict[str, dict[str
             value = getattr(source, spec.field)
             if task is not None and spec.field in ("start_m", "end_m"):
                 value = task.points_m[0 if spec.field == "start_m" else -1].tolist()  # type: ignore[attr-defined]
-            if (key == "kind" and value in ("line", "trajectory")) or key == "via_q":
-                value = None if key == "kind" else [list(p) for p in value] or None
+            if key == "kind" and value != "joint":
+                value = None  # a line is the default, a trajectory is its own table
             if key in ("urdf", "file") and value is not None:
                 value = str(Path(value).resolve())  # the config may be read from elsewhere
             if key == "package_dirs":
                 value = [str(Path(d).resolve()) for d in value] or None
-            if key == "via":
+            if key in ("via", "via_q"):
                 value = [list(point) for point in value] or None
             if key == "move" and (task is not None or case.end_m is not None):
                 value = None  # the end is explicit
