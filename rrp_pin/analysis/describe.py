@@ -102,11 +102,8 @@ def case_line(analysis: Analysis) -> str:
         f"F = ({', '.join(f'{f:g}' for f in case.force_world)}) N, {moment}{payload}"
         f"g = ({', '.join(f'{g:g}' for g in case.gravity_world)}) m/s^2"
     )
-    samples = f"{len(analysis.t_s)} samples at {case.rate_hz:g} Hz"
-    if case.kind == "trajectory":
-        samples = f"{len(analysis.t_s)} samples"
-    motion = view_of(analysis).summary(analysis)
-    return f"{arm_text(analysis)}; {loads}; {motion}; {samples}"
+    view = view_of(analysis)
+    return f"{arm_text(analysis)}; {loads}; {view.summary(analysis)}; {view.sampling(analysis)}"
 
 
 def peak_values(analysis: Analysis) -> list[tuple[str, list[tuple[float, str, float | None]]]]:

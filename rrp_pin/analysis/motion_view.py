@@ -100,6 +100,9 @@ class MotionView(Protocol):
     def summary(self, analysis: Analysis) -> str:
         """The motion in one line, for the console's case line."""
 
+    def sampling(self, analysis: Analysis) -> str:
+        """How it was sampled, for the console's case line (``"27 samples at 10 Hz"``)."""
+
     def case_rows(self, analysis: Analysis) -> tuple[list[Row], str]:
         """The report's case rows of the motion, and the motion in words."""
 
@@ -136,6 +139,10 @@ def _count(count: int, word: str) -> str:
 
 def _shape(triangular: bool) -> str:
     return "triangular" if triangular else "trapezoidal"
+
+
+def _at_rate(analysis: Analysis) -> str:
+    return f"{len(analysis.t_s)} samples at {analysis.case.rate_hz:g} Hz"
 
 
 def _timing_rows(analysis: Analysis, duration_name: str) -> list[Row]:
@@ -188,6 +195,10 @@ class LineView:
             f"{_mm(points[0])} through {via} to {_mm(points[-1])} mm, "
             f"{task.dwell_s:g} s rest at each via point; {limits}: T = {task.duration_s:.3f} s"
         )
+
+    def sampling(self, analysis: Analysis) -> str:
+        """The samples and the rate."""
+        return _at_rate(analysis)
 
     def case_rows(self, analysis: Analysis) -> tuple[list[Row], str]:
         """The path's points, length, limits and profile."""
@@ -367,6 +378,10 @@ class JointMoveView(_JointView):
             f"tip path {self._length_mm(analysis)} mm: T = {move.duration_s:.3f} s"
         )
 
+    def sampling(self, analysis: Analysis) -> str:
+        """The samples and the rate."""
+        return _at_rate(analysis)
+
     def case_rows(self, analysis: Analysis) -> tuple[list[Row], str]:
         """The joint points, the limits, the profile and the tip's path length."""
         move = self._move(analysis)
@@ -484,6 +499,10 @@ class TrajectoryView(_JointView):
             f"rates from the {trajectory.rates_from}; tip path {self._length_mm(analysis)} mm: "
             f"T = {trajectory.duration_s:.3f} s"
         )
+
+    def sampling(self, analysis: Analysis) -> str:
+        """The samples: its rows, whatever the rate."""
+        return f"{len(analysis.t_s)} samples"
 
     def case_rows(self, analysis: Analysis) -> tuple[list[Row], str]:
         """Its file, rows, times and rates."""

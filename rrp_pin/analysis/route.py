@@ -40,6 +40,9 @@ class Route(Protocol):
     speed_fix: str
     """What a warning of a joint over its velocity limit says to change."""
 
+    def method(self, analysis: Analysis) -> str:
+        """How the joints were found, in words, for the report's title."""
+
     def rates(self, analysis: Analysis) -> tuple[Array, Array]:
         """Joint velocities [rad/s or m/s] and accelerations at the samples, ``(N, n)``."""
 
@@ -65,6 +68,10 @@ class TipRoute:
 
     motion: Task
     speed_fix: str = SPEED_FIX
+
+    def method(self, analysis: Analysis) -> str:
+        """The closed form's (damped least squares, or the RRP arm's inverse kinematics)."""
+        return analysis.arm.closed_form.method
 
     def rates(self, analysis: Analysis) -> tuple[Array, Array]:
         """``J qd = v`` and ``J qdd + Jdot qd = a``, the closed form's way."""
@@ -112,6 +119,10 @@ class JointRoute:
 
     motion: JointMotion
     speed_fix: str = "lower qd_max and qdd_max ([profile]), or check the limit"
+
+    def method(self, analysis: Analysis) -> str:
+        """The motion's own joints."""
+        return "joints as the motion gives them"
 
     def rates(self, analysis: Analysis) -> tuple[Array, Array]:
         """The motion's velocities and accelerations at the samples."""

@@ -74,8 +74,7 @@ def _case_section(analysis: Analysis) -> list[str]:
             ("joints", ", ".join(map(name, analysis.joint_names)), ""),
             ("locked joints", ", ".join(map(name, arm.locked_joints)) or "none", ""),
         ]
-        method = form.method if case.kind == "line" else "joints as the motion gives them"
-        title = f"Robot {name(arm.name)}, {method}"
+        title = f"Robot {name(arm.name)}, {analysis.route.method(analysis)}"
     rows += [
         ("tip force F (world axes, on the arm)", vec(case.force_world), "N"),
         *(
