@@ -190,3 +190,33 @@ def test_a_joint_moves_default_limits_are_a_share_of_the_urdfs(ur5):
     peak = np.max(np.abs(analysis.joint_velocity), axis=0)
     assert np.max(peak / analysis.task.qd_max) == pytest.approx(1.0, rel=1e-12)
     assert not any("velocity limit" in w for w in analysis.warnings)
+
+
+def test_joint_motions_analysed_in_threads_match_the_serial_analyses(seed_arm):
+    from concurrent.futures import ThreadPoolExecutor
+
+    t = np.linspace(0.0, 1.0, 81)
+
+    def run(k: int) -> tuple:
+        """Every lazy part computed here, in the thread that analyses."""
+        q = np.column_stack([0.1 * k * t, 0.2 * np.sin((1 + k) * t), np.full_like(t, 0.1)])
+        if k % 2:
+            analysis = rrp_pin.analyze_trajectory(seed_arm, t, q)
+        else:
+            case = rrp_pin.Case(kind="joint", q_end=(0.1 * k, 0.3, 0.08 + 0.005 * k))
+            analysis = rrp_pin.analyze(case, seed_arm)
+        return (
+            analysis.dynamic,
+            analysis.p_m,
+            analysis.capacity.every_direction,
+            analysis.motors.rms_effort,
+            analysis.warnings,
+        )
+
+    serial = [run(k) for k in range(8)]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        threaded = list(pool.map(run, range(8)))
+    for one, other in zip(serial, threaded, strict=True):
+        for mine, theirs in zip(one[:-1], other[:-1], strict=True):
+            np.testing.assert_array_equal(mine, theirs)
+        assert one[-1] == other[-1]
